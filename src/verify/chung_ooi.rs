@@ -1,0 +1,415 @@
+//! `chung-ooi-2011`: the eight benchmark tests of Chung & Ooi, "Benchmark
+//! tests for verifying discrete element modelling codes at particle impact
+//! level", Granular Matter 13 (2011) 643-656, with the parameters and
+//! closed-form values of `shared/reference/chung_ooi_2011.md` (shipped as
+//! `tests/data/chung_ooi_2011.md`).
+//!
+//! - Tests 1-3: peak force, peak overlap and duration against the published
+//!   closed-form table, tolerance 1 % (the issue's); test 3's e_out against
+//!   e_in, tolerance 1 %.
+//! - Tests 4-8, gross sliding (the contact slides throughout): final
+//!   velocities and spins against the rigid-body impulse solution
+//!   (normal impulse `m* (1 + e) v_n`, tangential impulse `mu` times it,
+//!   opposing the initial slip), tolerance 1 %. A point is in gross sliding
+//!   when the initial slip speed exceeds 1.05 times the slip the friction
+//!   impulse can remove, `mu J_n (1/m_a + R_a^2/I_a + 1/m_b + R_b^2/I_b)`; the
+//!   5 % margin keeps out points where the last instants of sticking, set by
+//!   the tangential compliance, move the result.
+//! - Tests 4-8, partial slip (below that threshold, where Mindlin's compliance
+//!   decides): NOT checked against Maw, Barber & Fawcett (1976); their theory
+//!   is not implemented here. These points are checked for time-step
+//!   convergence only (the same model at dt/16 as reference, absolute error
+//!   of the rebound velocity and spin normalised by `mu (1 + e) v_n`,
+//!   tolerance 0.01), which checks the integration, not the model.
+
+use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target, simulate_impact};
+use granflow_contact::{
+    ContactModel, ContactSpec, Material, PairProperties, Sphere, WallMaterial, hertz_impact,
+};
+use nalgebra::Vector3;
+
+use super::{Case, Options, Quantity, timed};
+
+const NAME: &str = "chung-ooi-2011";
+
+pub fn case() -> Case {
+    Case {
+        name: NAME,
+        description: "Chung & Ooi (2011) impact benchmarks 1-8: closed-form Hertz, e_out(e_in), oblique and spinning impacts",
+        run,
+        sweep: None,
+    }
+}
+
+fn material(e: f64, nu: f64) -> Material {
+    Material::new(e, nu).expect("benchmark material is valid")
+}
+
+fn sphere(r: f64, e: f64, nu: f64, rho: f64) -> Sphere {
+    Sphere::new(r, rho, material(e, nu)).expect("benchmark sphere is valid")
+}
+
+fn model(e: f64, mu: f64) -> ContactModel {
+    ContactModel::new(ContactSpec::hertz_mindlin(e, mu)).expect("benchmark model is valid")
+}
+
+fn pair(a: &Sphere, b: &Target) -> PairProperties {
+    match b {
+        Target::Wall(w) => PairProperties::particle_wall(a, w),
+        Target::Sphere(s) => PairProperties::particle_particle(a, s),
+    }
+}
+
+struct Shot {
+    a: Sphere,
+    b: Target,
+    va: Vector3<f64>,
+    wa: Vector3<f64>,
+    vb: Vector3<f64>,
+    wb: Vector3<f64>,
+}
+
+impl Shot {
+    fn approach(&self) -> f64 {
+        -(self.va - self.vb).z
+    }
+    /// A step resolving the contact with `n` steps (from Hertz's duration).
+    fn dt(&self, n: f64) -> f64 {
+        let hz = hertz_impact(&pair(&self.a, &self.b), self.approach()).expect("approach > 0");
+        hz.duration / n
+    }
+    fn run(&self, model: &ContactModel, dt: f64) -> ImpactOutcome {
+        simulate_impact(
+            model,
+            &ImpactSetup {
+                a: self.a,
+                b: self.b,
+                velocity_a: self.va,
+                omega_a: self.wa,
+                velocity_b: self.vb,
+                omega_b: self.wb,
+                dt,
+                phase: 0.5,
+                scheme: Scheme::Predicted,
+            },
+        )
+        .expect("valid benchmark impact")
+    }
+
+    /// Rigid-body gross-sliding outcome, or `None` if the slip would stop
+    /// (within the 5 % margin) before separation.
+    fn rigid_sliding(&self, e: f64, mu: f64) -> Option<[Vector3<f64>; 4]> {
+        let n = Vector3::z();
+        let ra = self.a.radius();
+        let (ma, ia) = (self.a.mass(), self.a.moment_of_inertia());
+        let (rb, inv_mb, inv_ib) = match self.b {
+            Target::Wall(_) => (0.0, 0.0, 0.0),
+            Target::Sphere(s) => (s.radius(), 1.0 / s.mass(), 1.0 / s.moment_of_inertia()),
+        };
+        let m_eff = 1.0 / (1.0 / ma + inv_mb);
+        let jn = m_eff * (1.0 + e) * self.approach();
+        let vc = self.va - self.vb - (self.wa * ra + self.wb * rb).cross(&n);
+        let vct = vc - n * vc.dot(&n);
+        let k = 1.0 / ma + ra * ra / ia + inv_mb + rb * rb * inv_ib;
+        if vct.norm() <= 1.05 * mu * jn * k {
+            return None;
+        }
+        let jt = -vct.normalize() * (mu * jn);
+        let j = n * jn + jt;
+        Some([
+            self.va + j / ma,
+            self.wa + (-n.cross(&jt) * ra) / ia,
+            self.vb - j * inv_mb,
+            self.wb + (-n.cross(&jt) * rb) * inv_ib,
+        ])
+    }
+}
+
+/// Tests 1-3, e = 1: closed-form table of the reference file.
+fn normal_elastic(out: &mut Vec<Quantity>) {
+    // (test, material, shot, delta_max, F_max, t_c) from chung_ooi_2011.md.
+    let rows: [(&str, Shot, f64, f64, f64); 6] = [
+        (
+            "1/glass",
+            two_spheres(0.01, (48e9, 0.20, 2800.0), 10.0),
+            274.1e-6,
+            10.70e3,
+            40.34e-6,
+        ),
+        (
+            "1/limestone",
+            two_spheres(0.01, (20e9, 0.25, 2500.0), 10.0),
+            368.3e-6,
+            7.108e3,
+            54.20e-6,
+        ),
+        (
+            "2/al_alloy",
+            on_plane(0.1, (70e9, 0.30, 2699.0), 0.2),
+            49.72e-6,
+            11.37e3,
+            731.7e-6,
+        ),
+        (
+            "2/mg_alloy",
+            on_plane(0.1, (40e9, 0.35, 1800.0), 0.2),
+            52.12e-6,
+            7.233e3,
+            767.1e-6,
+        ),
+        (
+            "3/al_oxide",
+            on_plane(2.5e-3, (380e9, 0.23, 4000.0), 3.9),
+            8.089e-6,
+            615.4,
+            6.105e-6,
+        ),
+        (
+            "3/cast_iron",
+            on_plane(2.5e-3, (100e9, 0.25, 7000.0), 3.9),
+            17.19e-6,
+            506.8,
+            12.97e-6,
+        ),
+    ];
+    let m = model(1.0, 0.0);
+    for (label, shot, dmax, fmax, tc) in rows {
+        let dt = shot.dt(400.0);
+        let (o, wall) = timed(|| shot.run(&m, dt));
+        for (q, r, v) in [
+            ("max_overlap", dmax, o.max_overlap),
+            ("peak_force", fmax, o.peak_force),
+            ("contact_duration", tc, o.duration),
+        ] {
+            // 1 %: the issue's tolerance; the table has four digits.
+            out.push(
+                Quantity::new(NAME, format!("test{label}/{q}"), r, v, 1e-2, wall)
+                    .param("dt", dt)
+                    .param("steps_per_contact", o.contact_steps),
+            );
+        }
+    }
+}
+
+fn on_plane(r: f64, (e, nu, rho): (f64, f64, f64), v: f64) -> Shot {
+    Shot {
+        a: sphere(r, e, nu, rho),
+        b: Target::Wall(WallMaterial::Rigid),
+        va: Vector3::new(0.0, 0.0, -v),
+        wa: Vector3::zeros(),
+        vb: Vector3::zeros(),
+        wb: Vector3::zeros(),
+    }
+}
+
+fn two_spheres(r: f64, (e, nu, rho): (f64, f64, f64), v: f64) -> Shot {
+    let s = sphere(r, e, nu, rho);
+    Shot {
+        a: s,
+        b: Target::Sphere(s),
+        va: Vector3::new(0.0, 0.0, -v),
+        wa: Vector3::zeros(),
+        vb: Vector3::new(0.0, 0.0, v),
+        wb: Vector3::zeros(),
+    }
+}
+
+/// Test 3: e_out against e_in.
+fn restitution(out: &mut Vec<Quantity>, opts: &Options) {
+    let es: &[f64] = if opts.quick {
+        &[0.2, 0.6, 1.0]
+    } else {
+        &[0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+    };
+    for (label, mat) in [
+        ("al_oxide", (380e9, 0.23, 4000.0)),
+        ("cast_iron", (100e9, 0.25, 7000.0)),
+    ] {
+        let shot = on_plane(2.5e-3, mat, 3.9);
+        let dt = shot.dt(400.0);
+        for &e in es {
+            let m = model(e, 0.0);
+            let (o, wall) = timed(|| shot.run(&m, dt));
+            out.push(
+                Quantity::new(
+                    NAME,
+                    format!("test3/{label}/e_out"),
+                    e,
+                    o.restitution,
+                    1e-2,
+                    wall,
+                )
+                .param("e_in", e)
+                .param("dt", dt),
+            );
+        }
+    }
+}
+
+/// One oblique or spinning impact: against the rigid-body limit when it
+/// slides throughout, else against the same model at dt/16.
+fn oblique(out: &mut Vec<Quantity>, label: String, shot: Shot, e: f64, mu: f64, knob: f64) {
+    let m = model(e, mu);
+    // 800 steps per contact: the stick-slip transitions of the partial-slip
+    // regime converge at first order (400 steps left 1 % of the
+    // friction-impulse scale at test 4, 10 deg).
+    let dt = shot.dt(800.0);
+    let (o, wall) = timed(|| shot.run(&m, dt));
+    let scale = mu * (1.0 + e) * shot.approach();
+    let sphere_b = matches!(shot.b, Target::Sphere(_));
+    let ra = shot.a.radius();
+    let rb = match shot.b {
+        Target::Sphere(s) => s.radius(),
+        Target::Wall(_) => 0.0,
+    };
+    let got = [
+        o.velocity_a.x,
+        o.omega_a.y * ra,
+        o.velocity_b.x,
+        o.omega_b.y * rb,
+    ];
+    let names = ["vx_a", "r_wy_a", "vx_b", "r_wy_b"];
+    let count = if sphere_b { 4 } else { 2 };
+    match shot.rigid_sliding(e, mu) {
+        Some([va, wa, vb, wb]) => {
+            let want = [va.x, wa.y * ra, vb.x, wb.y * rb];
+            for i in 0..count {
+                out.push(
+                    Quantity::new(
+                        NAME,
+                        format!("{label}/gross_sliding/{}", names[i]),
+                        want[i],
+                        got[i],
+                        1e-2,
+                        wall,
+                    )
+                    .param("knob", knob)
+                    .param("dt", dt)
+                    .param("reference_kind", "rigid-body impulse limit"),
+                );
+            }
+        }
+        None => {
+            let fine = shot.run(&m, dt / 16.0);
+            let want = [
+                fine.velocity_a.x,
+                fine.omega_a.y * ra,
+                fine.velocity_b.x,
+                fine.omega_b.y * rb,
+            ];
+            for i in 0..count {
+                let err = (got[i] - want[i]).abs() / scale;
+                let mut q = Quantity::new(
+                    NAME,
+                    format!("{label}/partial_slip_convergence/{}", names[i]),
+                    0.0,
+                    err,
+                    1e-2,
+                    wall,
+                );
+                q = q
+                    .param("knob", knob)
+                    .param("dt", dt)
+                    .param("value_dt", got[i] / scale)
+                    .param("value_dt_over_16", want[i] / scale)
+                    .param("reference_kind", "same model at dt/16 (convergence only)");
+                out.push(q);
+            }
+        }
+    }
+}
+
+fn grid(opts: &Options, full: &[f64], quick: &[f64]) -> Vec<f64> {
+    if opts.quick {
+        quick.to_vec()
+    } else {
+        full.to_vec()
+    }
+}
+
+fn run(opts: &Options) -> Vec<Quantity> {
+    let mut out = Vec::new();
+    normal_elastic(&mut out);
+    restitution(&mut out, opts);
+    // Test 4: |v| = 3.9 m/s at 5..85 deg from the normal, e = 0.98, mu = 0.092.
+    let angles = grid(
+        opts,
+        &[
+            5., 10., 15., 20., 25., 30., 35., 40., 45., 50., 55., 60., 65., 70., 75., 80., 85.,
+        ],
+        &[10., 30., 45., 70., 85.],
+    );
+    for (label, mat) in [
+        ("al_oxide", (380e9, 0.23, 4000.0)),
+        ("al_alloy", (70e9, 0.33, 2700.0)),
+    ] {
+        for &th in &angles {
+            let mut s = on_plane(2.5e-3, mat, 1.0);
+            let t = th.to_radians();
+            s.va = Vector3::new(3.9 * t.sin(), 0.0, -3.9 * t.cos());
+            oblique(
+                &mut out,
+                format!("test4/{label}/theta{th}"),
+                s,
+                0.98,
+                0.092,
+                th,
+            );
+        }
+    }
+    // Test 5: v_n = 5 m/s, v_t = 0.1..21 m/s, e = 1, mu = 0.3 (R = 10 mm; the
+    // test is scale-free in its normalised quantities).
+    let vts = grid(
+        opts,
+        &[
+            0.1, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 18.0, 21.0,
+        ],
+        &[0.5, 4.0, 12.0, 21.0],
+    );
+    for (label, mat) in [
+        ("steel", (208e9, 0.30, 7850.0)),
+        ("polyethylene", (1e9, 0.40, 1400.0)),
+    ] {
+        for &vt in &vts {
+            let mut s = on_plane(0.01, mat, 5.0);
+            s.va.x = vt;
+            oblique(&mut out, format!("test5/{label}/vt{vt}"), s, 1.0, 0.3, vt);
+        }
+    }
+    // Tests 6-8: v_n = 0.2 m/s, spin w0 = 0.175..21 rad/s, e = 0.5, mu = 0.4.
+    let spins = grid(
+        opts,
+        &[0.175, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 15.0, 21.0],
+        &[0.5, 4.0, 21.0],
+    );
+    let al = (70e9, 0.33, 2700.0);
+    for (label, mat) in [("al_alloy", al), ("nylon", (2.5e9, 0.40, 1000.0))] {
+        for &w in &spins {
+            let mut s = on_plane(0.1, mat, 0.2);
+            s.wa = Vector3::new(0.0, w, 0.0);
+            oblique(&mut out, format!("test6/{label}/w{w}"), s, 0.5, 0.4, w);
+        }
+    }
+    for (label, mat) in [("al_alloy", al), ("copper", (120e9, 0.35, 8900.0))] {
+        for &w in &spins {
+            let mut s = two_spheres(0.1, mat, 0.2);
+            s.wa = Vector3::new(0.0, w, 0.0);
+            s.wb = Vector3::new(0.0, w, 0.0);
+            oblique(&mut out, format!("test7/{label}/w{w}"), s, 0.5, 0.4, w);
+        }
+    }
+    for (label, (e, nu, rho)) in [("al_alloy", al), ("nylon", (2.5e9, 0.40, 1000.0))] {
+        for &w in &spins {
+            let s = Shot {
+                a: sphere(0.1, e, nu, rho),
+                b: Target::Sphere(sphere(0.5, e, nu, rho)),
+                va: Vector3::new(0.0, 0.0, -0.2),
+                wa: Vector3::new(0.0, w, 0.0),
+                vb: Vector3::zeros(),
+                wb: Vector3::zeros(),
+            };
+            oblique(&mut out, format!("test8/{label}/w{w}"), s, 0.5, 0.4, w);
+        }
+    }
+    out
+}

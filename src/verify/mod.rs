@@ -1,0 +1,120 @@
+//! Verification cases: each compares a computed quantity with a reference
+//! that no one here wrote (an analytic solution, a published table, a
+//! conservation law) and reports the error with the cost.
+//!
+//! `granflow verify --json` prints one JSON object per line and quantity
+//! (the interface of DESIGN.md); `--sweep` repeats a case over its cost knob.
+
+mod chung_ooi;
+mod hertz;
+
+use std::time::Instant;
+
+use serde::Serialize;
+use serde_json::{Map, Value};
+
+/// One verified quantity.
+#[derive(Debug, Clone, Serialize)]
+pub struct Quantity {
+    /// Case name.
+    pub case: &'static str,
+    /// Quantity name.
+    pub quantity: String,
+    /// Reference value.
+    pub reference: f64,
+    /// Computed value.
+    pub value: f64,
+    /// `|value - reference| / |reference|`, when the reference is not zero.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rel_error: Option<f64>,
+    /// `|value - reference|`, when the reference is zero (conservation laws).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub abs_error: Option<f64>,
+    /// Tolerance on the error given.
+    pub tolerance: f64,
+    /// Whether the error is within the tolerance.
+    pub pass: bool,
+    /// Wall time spent computing this quantity (s).
+    pub wall_s: f64,
+    /// Parameters of the computation (step, speed, ...).
+    pub params: Map<String, Value>,
+}
+
+impl Quantity {
+    /// A relative-error quantity (or absolute, when `reference == 0`).
+    pub fn new(
+        case: &'static str,
+        quantity: impl Into<String>,
+        reference: f64,
+        value: f64,
+        tolerance: f64,
+        wall_s: f64,
+    ) -> Self {
+        let err = (value - reference).abs();
+        let (rel_error, abs_error, e) = if reference == 0.0 {
+            (None, Some(err), err)
+        } else {
+            let r = err / reference.abs();
+            (Some(r), None, r)
+        };
+        Self {
+            case,
+            quantity: quantity.into(),
+            reference,
+            value,
+            rel_error,
+            abs_error,
+            tolerance,
+            pass: e <= tolerance && value.is_finite(),
+            wall_s,
+            params: Map::new(),
+        }
+    }
+
+    /// Add a parameter.
+    pub fn param(mut self, key: &str, value: impl Into<Value>) -> Self {
+        self.params.insert(key.to_string(), value.into());
+        self
+    }
+
+    /// The error that was compared with the tolerance.
+    pub fn error(&self) -> f64 {
+        self.rel_error.or(self.abs_error).unwrap_or(f64::NAN)
+    }
+}
+
+/// How a case runs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Options {
+    /// Fewer settings (CI-sized).
+    pub quick: bool,
+}
+
+/// A verification case.
+pub struct Case {
+    /// Name on the command line.
+    pub name: &'static str,
+    /// One line of description.
+    pub description: &'static str,
+    /// The verification.
+    pub run: fn(&Options) -> Vec<Quantity>,
+    /// The sweep over the cost knob, if the case has one.
+    pub sweep: Option<fn(&Options) -> Vec<Quantity>>,
+}
+
+/// Every case, in order.
+pub fn cases() -> Vec<Case> {
+    vec![hertz::case(), chung_ooi::case()]
+}
+
+/// Look a case up by name.
+pub fn find(name: &str) -> Option<Case> {
+    cases().into_iter().find(|c| c.name == name)
+}
+
+/// Time a closure: its result and the seconds it took.
+pub(crate) fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t = Instant::now();
+    let r = f();
+    (r, t.elapsed().as_secs_f64())
+}
