@@ -29,7 +29,8 @@ enum Command {
         /// Fewer settings per case.
         #[arg(long)]
         quick: bool,
-        /// Repeat each case over its cost knob (error against cost).
+        /// Repeat each case over its cost knob (error against cost); exits 0
+        /// even where coarse settings miss the tolerance.
         #[arg(long)]
         sweep: bool,
         /// One JSON object per line and quantity.
@@ -39,6 +40,57 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Markdown tables from the JSON lines of `granflow verify --json`.
+    Report {
+        /// File of JSON lines (`-` for standard input).
+        input: String,
+        /// Pivot a sweep: one row per value of this parameter.
+        #[arg(long)]
+        sweep_knob: Option<String>,
+        /// Write here (atomically: a temporary file, then a rename) instead of
+        /// standard output.
+        #[arg(long)]
+        output: Option<std::path::PathBuf>,
+    },
+}
+
+fn report(input: &str, knob: Option<&str>, output: Option<&std::path::Path>) -> ExitCode {
+    let text = if input == "-" {
+        std::io::read_to_string(std::io::stdin())
+    } else {
+        std::fs::read_to_string(input)
+    };
+    let text = match text {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: cannot read input {input:?}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let md = match knob {
+        Some(k) => granflow::report::sweep_table(&text, k),
+        None => granflow::report::tables(&text),
+    };
+    let md = match md {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: input {input:?}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match output {
+        None => {
+            print!("{md}");
+            ExitCode::SUCCESS
+        }
+        Some(path) => match granflow::write_atomically(path, md.as_bytes()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: cannot write output {}: {e}", path.display());
+                ExitCode::from(1)
+            }
+        },
+    }
 }
 
 fn print_text(out: &mut impl Write, q: &Quantity) -> std::io::Result<()> {
@@ -58,14 +110,21 @@ fn print_text(out: &mut impl Write, q: &Quantity) -> std::io::Result<()> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let Command::Verify {
-        cases,
-        all,
-        quick,
-        sweep,
-        json,
-        list,
-    } = cli.command;
+    let (cases, all, quick, sweep, json, list) = match cli.command {
+        Command::Verify {
+            cases,
+            all,
+            quick,
+            sweep,
+            json,
+            list,
+        } => (cases, all, quick, sweep, json, list),
+        Command::Report {
+            input,
+            sweep_knob,
+            output,
+        } => return report(&input, sweep_knob.as_deref(), output.as_deref()),
+    };
     if list {
         for c in verify::cases() {
             println!("{:<22} {}", c.name, c.description);
@@ -124,7 +183,9 @@ fn main() -> ExitCode {
         }
     }
     eprintln!("verify: {passed} passed, {failed} failed");
-    if failed == 0 {
+    // A sweep maps error against cost: its coarse settings are meant to miss
+    // the tolerance, so only a plain run fails on a failed quantity.
+    if failed == 0 || sweep {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE

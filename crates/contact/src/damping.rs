@@ -11,8 +11,9 @@
 //! # The Tsuji mapping
 //! LIGGGHTS and EDEM choose `c_d = -2 sqrt(5/6) beta` for Hertz and
 //! `c_d = -2 beta` for the linear spring, with `beta = ln e / sqrt(ln^2 e + pi^2)`.
-//! For the linear spring this is exact if the force may turn attractive; for
-//! Hertz it is a fit (Tsuji et al. 1992).
+//! If the force may turn attractive, both return the requested `e`: exactly
+//! for the linear spring (the damped oscillator), and, as the dimensionless
+//! equation below shows to 1e-9 over e in [0.1, 0.99], for Hertz too.
 //!
 //! # The no-attraction mapping
 //! Near the end of a damped contact, the damper pulls harder than the spring
@@ -161,8 +162,11 @@ fn rk4(shape: NormalShape, c: f64, (x, v): (f64, f64), h: f64) -> (f64, f64) {
 /// decreases monotonically once `x' < 0` is constant).
 fn restitution_dimensionless(shape: NormalShape, c: f64, clamped: bool) -> f64 {
     // Step 1e-4 of a dimensionless duration of about 3.2: the achieved e
-    // changes by < 1e-10 when the step is halved (see the tests).
-    let h = 1.0e-4;
+    // changes by < 1e-9 when the step is halved (see the tests).
+    restitution_with_step(shape, c, clamped, 1.0e-4)
+}
+
+fn restitution_with_step(shape: NormalShape, c: f64, clamped: bool, h: f64) -> f64 {
     let event = |(x, v): (f64, f64)| -> f64 {
         if v >= 0.0 {
             1.0 // still compressing: no separation possible
@@ -172,14 +176,33 @@ fn restitution_dimensionless(shape: NormalShape, c: f64, clamped: bool) -> f64 {
             x
         }
     };
-    let mut s = (0.0, 1.0);
-    let mut t = 0.0;
+    // x^(1/4) is singular at x = 0: start from the series solution
+    // x = t - (16/45) c t^(9/4), x' = 1 - (4/5) c t^(5/4) (Hertz; t - c t^2/2
+    // for the linear law) at t = 1e-8, and grow the step geometrically
+    // (5 % of t) up to h.
+    let t0: f64 = 1e-8;
+    let mut s = match shape {
+        NormalShape::Hertz => (
+            t0 - 16.0 / 45.0 * c * t0.powf(2.25),
+            1.0 - 0.8 * c * t0.powf(1.25),
+        ),
+        NormalShape::Linear => (t0 - 0.5 * c * t0 * t0, 1.0 - c * t0),
+    };
+    let mut t = t0;
     loop {
-        let n = rk4(shape, c, s, h);
-        t += h;
+        // Also shrink the step as x -> 0 on the way out (the same
+        // singularity at the end of an unclamped contact).
+        let end = if s.1 < 0.0 {
+            (0.05 * s.0 / -s.1).max(1e-10)
+        } else {
+            h
+        };
+        let step = h.min(0.05 * t).min(end);
+        let n = rk4(shape, c, s, step);
+        t += step;
         if event(n) <= 0.0 {
             // Bisect the step length for the event.
-            let (mut lo, mut hi) = (0.0, h);
+            let (mut lo, mut hi) = (0.0, step);
             for _ in 0..60 {
                 let mid = 0.5 * (lo + hi);
                 if event(rk4(shape, c, s, mid)) <= 0.0 {
@@ -244,6 +267,29 @@ mod tests {
             let closed = (-z * std::f64::consts::PI / (1.0 - z * z).sqrt()).exp();
             assert!((closed - e).abs() < 1e-12);
             assert!((achieved_restitution(NormalShape::Linear, c, false) - e).abs() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn dimensionless_solution_is_converged() {
+        for c in [0.01, 0.1, 0.5, 2.0] {
+            for clamped in [false, true] {
+                let a = restitution_with_step(NormalShape::Hertz, c, clamped, 1e-4);
+                let b = restitution_with_step(NormalShape::Hertz, c, clamped, 5e-5);
+                assert!((a - b).abs() < 1e-9, "c {c} clamped {clamped}: {a} {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn tsuji_mapping_is_exact_when_attraction_is_allowed() {
+        // Measured, not assumed: with gamma ~ delta^(1/4) and
+        // c_d = -2 sqrt(5/6) beta the unclamped Hertz impact returns e to the
+        // integration tolerance over the whole range.
+        for e in [0.1, 0.3, 0.5, 0.8, 0.95, 0.99] {
+            let c = damping_coefficient(NormalShape::Hertz, e, DampingMapping::Tsuji).unwrap();
+            let got = achieved_restitution(NormalShape::Hertz, c, false);
+            assert!((got - e).abs() < 1e-8, "{e}: {got}");
         }
     }
 

@@ -183,7 +183,7 @@ pub fn simulate_impact(
     };
     let vb = b.as_ref().map_or(Vector3::zeros(), |b| b.m.velocity);
     let approach = -(s.velocity_a - vb).z;
-    if !(approach > 0.0) || !approach.is_finite() {
+    if approach.is_nan() || approach <= 0.0 || !approach.is_finite() {
         return Err(ContactError::InvalidParameter {
             name: "velocity_a.z",
             value: s.velocity_a.z,

@@ -130,7 +130,9 @@ impl ContactSpec {
 /// ```
 /// use granflow_contact::*;
 /// use nalgebra::Vector3;
-/// let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap();
+/// let mut spec = ContactSpec::hertz_mindlin(0.8, 0.1);
+/// spec.damping_quadrature = DampingQuadrature::Pointwise; // the textbook formula
+/// let model = ContactModel::new(spec).unwrap();
 /// let p = Sphere::new(1.5e-3, 1500.0, Material::from_shear_modulus(1.0e8, 0.25).unwrap()).unwrap();
 /// let pair = PairProperties::particle_particle(&p, &p);
 /// let kin = ContactKinematics {
@@ -338,8 +340,10 @@ impl<N: NormalLaw, T: TangentialLaw, R: RollingLaw> Kernel<N, T, R> {
         let ahead = delta - 0.5 * dt * vn;
         if self.quadrature != DampingQuadrature::StepAveraged
             || self.damping == 0.0
-            || !(dt > 0.0)
-            || !(ahead > 0.0)
+            || dt.is_nan()
+            || dt <= 0.0
+            || ahead.is_nan()
+            || ahead <= 0.0
         {
             return ContactForce::default();
         }

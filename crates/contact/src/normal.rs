@@ -46,7 +46,7 @@ pub trait NormalLaw: Copy + Send + Sync {
 /// let pair = PairProperties::particle_particle(&p, &p);
 /// let n = Hertz.elastic(&pair, 1.0e-6);
 /// // k_n = 4/3 * 1.3333e8 * sqrt(0.75e-3) = 4.867e6 N/m^1.5; F = k_n * 1e-9
-/// assert!((n.force - 4.867e-3).abs() < 1e-6);
+/// assert!((n.force - 4.8686e-3).abs() < 1e-7);
 /// assert!((n.stiffness - 7.303e3).abs() < 1.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Build the book: generate its tables from `granflow verify --json` and the
+# worked-numbers example, then run mdbook (installed, pinned, if missing).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+MDBOOK_VERSION=0.5.4
+if ! command -v mdbook >/dev/null || [ "$(mdbook --version)" != "mdbook v$MDBOOK_VERSION" ]; then
+  cargo install mdbook --version "$MDBOOK_VERSION" --locked --no-default-features --features search
+fi
+gen=book/src/generated
+mkdir -p "$gen"
+cargo build --release --bins --examples
+bin=target/release/granflow
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$bin" verify --all --json > "$tmp/verify.jsonl"
+"$bin" report "$tmp/verify.jsonl" --output "$gen/verify.md"
+"$bin" verify hertz-normal-impact --sweep --json > "$tmp/sweep.jsonl"
+"$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
+target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
+mv "$tmp/numbers.md" "$gen/contact_numbers.md"
+mdbook build book
+echo "book: book/book/index.html"
