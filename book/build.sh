@@ -19,5 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
 target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"
+target/release/examples/psychro_worked_numbers > "$tmp/psychro.md"
+mv "$tmp/psychro.md" "$gen/psychro_numbers.md"
 mdbook build book
 echo "book: book/book/index.html"

@@ -7,6 +7,7 @@
 
 mod chung_ooi;
 mod hertz;
+mod psychro;
 
 use std::time::Instant;
 
@@ -71,6 +72,31 @@ impl Quantity {
         }
     }
 
+    /// An absolute-error quantity: `|value - reference| <= tolerance` in the
+    /// quantity's own unit (a temperature in K, a conservation residual).
+    pub fn absolute(
+        case: &'static str,
+        quantity: impl Into<String>,
+        reference: f64,
+        value: f64,
+        tolerance: f64,
+        wall_s: f64,
+    ) -> Self {
+        let err = (value - reference).abs();
+        Self {
+            case,
+            quantity: quantity.into(),
+            reference,
+            value,
+            rel_error: None,
+            abs_error: Some(err),
+            tolerance,
+            pass: err <= tolerance && value.is_finite(),
+            wall_s,
+            params: Map::new(),
+        }
+    }
+
     /// Add a parameter.
     pub fn param(mut self, key: &str, value: impl Into<Value>) -> Self {
         self.params.insert(key.to_string(), value.into());
@@ -104,12 +130,34 @@ pub struct Case {
 
 /// Every case, in order.
 pub fn cases() -> Vec<Case> {
-    vec![hertz::case(), chung_ooi::case()]
+    let mut v = vec![hertz::case(), chung_ooi::case()];
+    v.extend(psychro::cases());
+    v
 }
 
 /// Look a case up by name.
 pub fn find(name: &str) -> Option<Case> {
     cases().into_iter().find(|c| c.name == name)
+}
+
+/// Rows of a CSV file with a header line: (header, rows of numbers; an
+/// empty field is NaN).
+pub(crate) fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let header = lines
+        .next()
+        .map(|h| h.split(',').map(|s| s.trim().to_string()).collect())
+        .unwrap_or_default();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|s| s.trim().parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    (header, rows)
 }
 
 /// Time a closure: its result and the seconds it took.
