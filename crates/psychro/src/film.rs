@@ -333,16 +333,10 @@ pub fn dry(
         m0 * cl * (tf - tf0) - dt * (alpha * a * (ta - tf) + kpf * a * (tp1 - tf))
             + (m0 - m1) * properties::latent_heat_unchecked(tf)
     };
-    let mut lo = tf0.min(tp0).min(ta);
-    if ya > 0.0 {
-        let pw = p * ya / (EPSILON + ya);
-        if pw > curve.pressure_unchecked(LIQUID_RANGE.0) {
-            lo = lo.min(curve.temperature(pw)?);
-        } else {
-            lo = LIQUID_RANGE.0;
-        }
-    }
-    let lo = (lo - 1.0).max(LIQUID_RANGE.0);
+    // The film ends the step between the freezing point (its residual is
+    // negative there while gas, film and particle are liquid-warm) and the
+    // warmest of gas, film and particle.
+    let lo = LIQUID_RANGE.0;
     let hi = (tf0.max(tp0).max(ta) + 1.0).min(LIQUID_RANGE.1);
     let (rlo, rhi) = (residual(lo), residual(hi));
     if rlo > 0.0 {
