@@ -6,6 +6,7 @@
 //! (the interface of DESIGN.md); `--sweep` repeats a case over its cost knob.
 
 mod chung_ooi;
+mod drag;
 mod hertz;
 mod psychro;
 
@@ -131,6 +132,7 @@ pub struct Case {
 /// Every case, in order.
 pub fn cases() -> Vec<Case> {
     let mut v = vec![hertz::case(), chung_ooi::case()];
+    v.extend(drag::cases());
     v.extend(psychro::cases());
     v
 }
