@@ -21,5 +21,8 @@ target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"
 target/release/examples/psychro_worked_numbers > "$tmp/psychro.md"
 mv "$tmp/psychro.md" "$gen/psychro_numbers.md"
+target/release/examples/drag_worked_numbers > "$tmp/drag.md"
+mv "$tmp/drag.md" "$gen/drag_numbers.md"
+target/release/examples/drag_plot "$gen/drag_beta.png"
 mdbook build book
 echo "book: book/book/index.html"
