@@ -9,6 +9,7 @@ mod chung_ooi;
 mod drag;
 mod hertz;
 mod psychro;
+mod spray;
 
 use std::time::Instant;
 
@@ -134,6 +135,7 @@ pub fn cases() -> Vec<Case> {
     let mut v = vec![hertz::case(), chung_ooi::case()];
     v.extend(drag::cases());
     v.extend(psychro::cases());
+    v.extend(spray::cases());
     v
 }
 
