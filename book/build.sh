@@ -24,5 +24,7 @@ mv "$tmp/psychro.md" "$gen/psychro_numbers.md"
 target/release/examples/drag_worked_numbers > "$tmp/drag.md"
 mv "$tmp/drag.md" "$gen/drag_numbers.md"
 target/release/examples/drag_plot "$gen/drag_beta.png"
+target/release/examples/spray_worked_numbers > "$tmp/spray.md"
+mv "$tmp/spray.md" "$gen/spray_numbers.md"
 mdbook build book
 echo "book: book/book/index.html"
