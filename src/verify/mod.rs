@@ -10,6 +10,7 @@ mod drag;
 mod hertz;
 mod psychro;
 mod spray;
+mod walls;
 
 use std::time::Instant;
 
@@ -136,6 +137,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(drag::cases());
     v.extend(psychro::cases());
     v.extend(spray::cases());
+    v.extend(walls::cases());
     v
 }
 

@@ -1,0 +1,223 @@
+//! Triangle-mesh walls on parry3d-f64's `TriMesh` (its BVH is the broad
+//! phase), with exact closest points per triangle and one contact per
+//! touched surface point: a sphere over a flat or convex edge is found by
+//! both triangles at the same edge point, and counted once.
+
+use nalgebra::Vector3;
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::Vector as PVec;
+use parry3d_f64::shape::TriMesh;
+
+use crate::error::WallError;
+use crate::primitives::Touch;
+use crate::stl::TriangleSoup;
+
+fn to_p(v: &Vector3<f64>) -> PVec {
+    PVec::new(v.x, v.y, v.z)
+}
+
+/// A triangle-mesh wall.
+#[derive(Clone)]
+pub struct MeshWall {
+    name: String,
+    mesh: TriMesh,
+    tris: Vec<[Vector3<f64>; 3]>,
+}
+
+impl std::fmt::Debug for MeshWall {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "MeshWall({}, {} triangles)", self.name, self.tris.len())
+    }
+}
+
+/// Where on a triangle the closest point lies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Region {
+    Face,
+    Edge,
+    Vertex,
+}
+
+/// Closest point on triangle `abc` to `p` (Ericson, *Real-Time Collision
+/// Detection*, §5.1.5), and its region.
+fn closest_on_triangle(
+    p: &Vector3<f64>,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    c: &Vector3<f64>,
+) -> (Vector3<f64>, Region) {
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(&ap), ac.dot(&ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return (*a, Region::Vertex);
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(&bp), ac.dot(&bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return (*b, Region::Vertex);
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return (a + ab * (d1 / (d1 - d3)), Region::Edge);
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(&cp), ac.dot(&cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return (*c, Region::Vertex);
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return (a + ac * (d2 / (d2 - d6)), Region::Edge);
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        return (
+            b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))),
+            Region::Edge,
+        );
+    }
+    let denom = 1.0 / (va + vb + vc);
+    (a + ab * (vb * denom) + ac * (vc * denom), Region::Face)
+}
+
+impl MeshWall {
+    /// A mesh wall from a triangle soup; `watertight` demands that every
+    /// edge is shared by exactly two triangles.
+    pub fn new(name: &str, soup: &TriangleSoup, watertight: bool) -> Result<Self, WallError> {
+        let mesh_err = |m: String| WallError::Mesh {
+            name: name.to_string(),
+            message: m,
+        };
+        if soup.triangles.is_empty() {
+            return Err(mesh_err("no triangles".into()));
+        }
+        let nv = soup.vertices.len() as u32;
+        for (k, t) in soup.triangles.iter().enumerate() {
+            if t.iter().any(|&i| i >= nv) {
+                return Err(mesh_err(format!(
+                    "triangle {k} refers to a vertex that does not exist"
+                )));
+            }
+            if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
+                return Err(mesh_err(format!(
+                    "triangle {k} is degenerate (repeated vertex)"
+                )));
+            }
+        }
+        if watertight {
+            let mut edges: std::collections::HashMap<(u32, u32), u32> =
+                std::collections::HashMap::new();
+            for t in &soup.triangles {
+                for k in 0..3 {
+                    let (a, b) = (t[k], t[(k + 1) % 3]);
+                    *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                }
+            }
+            if let Some((e, n)) = edges.iter().find(|(_, n)| **n != 2) {
+                return Err(mesh_err(format!(
+                    "not watertight: edge {}-{} is shared by {n} triangles",
+                    e.0, e.1
+                )));
+            }
+        }
+        let verts: Vec<PVec> = soup.vertices.iter().map(to_p).collect();
+        let mesh =
+            TriMesh::new(verts, soup.triangles.clone()).map_err(|e| mesh_err(format!("{e:?}")))?;
+        let tris = soup
+            .triangles
+            .iter()
+            .map(|t| t.map(|i| soup.vertices[i as usize]))
+            .collect();
+        Ok(Self {
+            name: name.to_string(),
+            mesh,
+            tris,
+        })
+    }
+
+    /// Number of triangles.
+    pub fn len(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// Whether it has no triangle (never true for a built mesh).
+    pub fn is_empty(&self) -> bool {
+        self.tris.is_empty()
+    }
+
+    /// Bounds (min, max).
+    pub fn bounds(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let mut lo = Vector3::repeat(f64::INFINITY);
+        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+        for t in &self.tris {
+            for v in t {
+                lo = lo.inf(v);
+                hi = hi.sup(v);
+            }
+        }
+        (lo, hi)
+    }
+
+    /// Every touched surface point within `reach` of `p`, once each
+    /// (appended to `out`). An edge or vertex point is dropped when it lies
+    /// on a triangle that the sphere touches on its face (a flat or convex
+    /// edge next to a face contact: the face is the contact); coincident
+    /// points from neighbouring triangles are merged. The feature is the
+    /// lowest index of the triangles that report the point.
+    pub fn touches(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<Touch>) {
+        let aabb = Aabb::new(
+            to_p(&(p - Vector3::repeat(reach))),
+            to_p(&(p + Vector3::repeat(reach))),
+        );
+        let mut ids: Vec<u32> = self.mesh.bvh().intersect_aabb(&aabb).collect();
+        ids.sort_unstable();
+        let mut found: Vec<(Touch, Region)> = Vec::new();
+        for id in ids {
+            let [a, b, c] = &self.tris[id as usize];
+            let (q, region) = closest_on_triangle(p, a, b, c);
+            let d = (p - q).norm();
+            if d > reach {
+                continue;
+            }
+            let tol = 1e-9 * (1.0 + q.norm());
+            if let Some(k) = found.iter().position(|(t, _)| (t.point - q).norm() <= tol) {
+                if region == Region::Face {
+                    found[k].1 = Region::Face;
+                }
+                continue;
+            }
+            let normal = if d > 0.0 {
+                (p - q) / d
+            } else {
+                (b - a).cross(&(c - a)).normalize()
+            };
+            found.push((
+                Touch {
+                    distance: d,
+                    normal,
+                    point: q,
+                    feature: id,
+                },
+                region,
+            ));
+        }
+        let faces: Vec<u32> = found
+            .iter()
+            .filter(|(_, r)| *r == Region::Face)
+            .map(|(t, _)| t.feature)
+            .collect();
+        for (t, r) in &found {
+            if *r != Region::Face {
+                let tol = 1e-9 * (1.0 + t.point.norm());
+                let on_face = faces.iter().any(|&f| {
+                    let [a, b, c] = &self.tris[f as usize];
+                    (closest_on_triangle(&t.point, a, b, c).0 - t.point).norm() <= tol
+                });
+                if on_face {
+                    continue;
+                }
+            }
+            out.push(*t);
+        }
+    }
+}
