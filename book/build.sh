@@ -17,6 +17,8 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" report "$tmp/verify.jsonl" --output "$gen/verify.md"
 "$bin" verify hertz-normal-impact --sweep --json > "$tmp/sweep.jsonl"
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
+"$bin" verify wall-queries --sweep --json > "$tmp/walls.jsonl"
+"$bin" report "$tmp/walls.jsonl" --output "$gen/walls_sweep.md"
 target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"
 target/release/examples/psychro_worked_numbers > "$tmp/psychro.md"

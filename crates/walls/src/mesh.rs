@@ -169,10 +169,13 @@ impl MeshWall {
             to_p(&(p - Vector3::repeat(reach))),
             to_p(&(p + Vector3::repeat(reach))),
         );
-        let mut ids: Vec<u32> = self.mesh.bvh().intersect_aabb(&aabb).collect();
-        ids.sort_unstable();
-        let mut found: Vec<(Touch, Region)> = Vec::new();
-        for id in ids {
+        // Candidates in BVH order; merged points keep the lowest triangle
+        // index, so the result does not depend on that order.
+        let start = out.len();
+        let mut regions: [Region; 16] = [Region::Face; 16];
+        let mut spill: Vec<Region> = Vec::new();
+        let mut count = 0usize;
+        for id in self.mesh.bvh().intersect_aabb(&aabb) {
             let [a, b, c] = &self.tris[id as usize];
             let (q, region) = closest_on_triangle(p, a, b, c);
             let d = (p - q).norm();
@@ -180,9 +183,18 @@ impl MeshWall {
                 continue;
             }
             let tol = 1e-9 * (1.0 + q.norm());
-            if let Some(k) = found.iter().position(|(t, _)| (t.point - q).norm() <= tol) {
+            if let Some(k) = out[start..]
+                .iter()
+                .position(|t| (t.point - q).norm() <= tol)
+            {
+                let t = &mut out[start + k];
+                t.feature = t.feature.min(id);
                 if region == Region::Face {
-                    found[k].1 = Region::Face;
+                    if k < 16 {
+                        regions[k] = Region::Face
+                    } else {
+                        spill[k - 16] = Region::Face
+                    }
                 }
                 continue;
             }
@@ -191,33 +203,45 @@ impl MeshWall {
             } else {
                 (b - a).cross(&(c - a)).normalize()
             };
-            found.push((
-                Touch {
-                    distance: d,
-                    normal,
-                    point: q,
-                    feature: id,
-                },
-                region,
-            ));
-        }
-        let faces: Vec<u32> = found
-            .iter()
-            .filter(|(_, r)| *r == Region::Face)
-            .map(|(t, _)| t.feature)
-            .collect();
-        for (t, r) in &found {
-            if *r != Region::Face {
-                let tol = 1e-9 * (1.0 + t.point.norm());
-                let on_face = faces.iter().any(|&f| {
-                    let [a, b, c] = &self.tris[f as usize];
-                    (closest_on_triangle(&t.point, a, b, c).0 - t.point).norm() <= tol
-                });
-                if on_face {
-                    continue;
-                }
+            out.push(Touch {
+                distance: d,
+                normal,
+                point: q,
+                feature: id,
+            });
+            if count < 16 {
+                regions[count] = region
+            } else {
+                spill.push(region)
             }
-            out.push(*t);
+            count += 1;
         }
+        let region = |k: usize| if k < 16 { regions[k] } else { spill[k - 16] };
+        // Drop edge and vertex points that lie on a triangle touched on its
+        // face: mark them first (only face entries are read), then compact.
+        for k in 0..count {
+            if region(k) == Region::Face {
+                continue;
+            }
+            let pt = out[start + k].point;
+            let tol = 1e-9 * (1.0 + pt.norm());
+            let on_face = (0..count).any(|j| {
+                region(j) == Region::Face && {
+                    let [a, b, c] = &self.tris[out[start + j].feature as usize];
+                    (closest_on_triangle(&pt, a, b, c).0 - pt).norm() <= tol
+                }
+            });
+            if on_face {
+                out[start + k].feature = u32::MAX;
+            }
+        }
+        let mut keep = start;
+        for k in start..out.len() {
+            if out[k].feature != u32::MAX {
+                out[keep] = out[k];
+                keep += 1;
+            }
+        }
+        out.truncate(keep);
     }
 }

@@ -134,7 +134,7 @@ impl Wall {
 
     /// The contacts of a sphere of `radius` at `centre` (appended to `out`).
     pub fn contacts(&self, centre: &Vector3<f64>, radius: f64, out: &mut Vec<WallContact>) {
-        let mut ts = Vec::new();
+        let mut ts = Vec::with_capacity(4);
         self.touches(centre, radius, &mut ts);
         for t in ts {
             let overlap = radius - t.distance;
