@@ -213,7 +213,8 @@ impl LevelDeposition {
             let (mut taken, mut passed) = (0.0, 0.0);
             for &i in &self.order[range] {
                 let i = i as usize;
-                let share = flux * std::f64::consts::PI * radii[i].powi(2) / denom;
+                // The ratio first: a share never exceeds the flux, even by an ulp.
+                let share = flux * (std::f64::consts::PI * radii[i].powi(2) / denom);
                 if refuses[i] {
                     match self.refusal {
                         Refusal::PassOn => passed += share,

@@ -51,6 +51,7 @@ fn run(
 proptest! {
     #[test]
     fn shares_bounded_and_books_closed(ps in particles(200), lose in any::<bool>()) {
+        // (A particle on the apex once got flux * A / A, one ulp above the flux.)
         let refusal = if lose { Refusal::Lose } else { Refusal::PassOn };
         let (s, dep) = run(zone_at(Vector3::zeros(), Vector3::z()), refusal, &ps);
         prop_assert!(dep.iter().all(|m| *m >= 0.0 && *m <= s.sprayed));
