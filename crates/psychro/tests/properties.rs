@@ -50,7 +50,7 @@ proptest! {
     #[test]
     fn film_mass_bounded_and_never_above_gas(
         tp in 280.0..348.0f64, tgas in 300.0..370.0f64, y in 0.0..0.02f64,
-        alpha in 10.0..800.0f64, beta in 0.0..1.0f64, logdt in -7.0..1.0f64,
+        alpha in 10.0..800.0f64, lewis in 0.6..1.3f64, logdt in -7.0..1.0f64,
         cover in 0.0..1.0f64, steps in 1usize..20)
     {
         let params = FilmParams::paper();
@@ -60,6 +60,11 @@ proptest! {
         let mut p = WetParticle::dry(d, m, tp).unwrap();
         let full = p.full_cover_mass(&params);
         deposit(&mut p, &params, &Suspension { mass: cover * full, solids_fraction: 0.0, temperature: tp }).unwrap();
+        // Transfer coefficients of air and water: the psychrometric ratio
+        // alpha / (beta_m c_h) is 0.85-0.9 for air-water (Lewis); far outside
+        // that range a dry gas cools the film below freezing, which the
+        // liquid-film model refuses with an error.
+        let beta = alpha / (lewis * (1006.0 + 1860.0 * y));
         let gas = Surroundings { temperature: tgas, humidity_ratio: y, pressure: 101_325.0,
             alpha, beta_mass: beta, curve: SaturationCurve::AshraeHylandWexler };
         for _ in 0..steps {
