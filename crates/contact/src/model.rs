@@ -369,8 +369,9 @@ impl<N: NormalLaw, T: TangentialLaw, R: RollingLaw> Kernel<N, T, R> {
     /// 2. Tangential: the stored displacement is rotated into the current
     ///    tangent plane (length kept), incremented by `v_t dt`; the trial force
     ///    `-S_t xi - gamma_t v_t` is capped at `mu F_n`; when capped the history
-    ///    is reset to `xi = -F_t / S_t` so that the spring alone carries the
-    ///    Coulomb force.
+    ///    is turned along `-F_t` with length `min(|xi|, mu F_n / S_t)`: the
+    ///    spring carries the Coulomb force when it alone exceeds it, and is
+    ///    never stretched by the reset (which would create energy).
     /// 3. Torques: `-R_a n x F_t` on a, `-R_b n x F_t` on b, plus the rolling
     ///    torque (on a; its negative on b).
     ///
@@ -424,7 +425,22 @@ impl<N: NormalLaw, T: TangentialLaw, R: RollingLaw> Kernel<N, T, R> {
             let ft2 = ft.norm_squared();
             if ft2 > limit * limit {
                 ft *= limit / ft2.sqrt();
-                xi = if kt > 0.0 { -ft / kt } else { Vector3::zeros() };
+                // The spring is set to carry the Coulomb force, but never
+                // stretched by the reset: where the trial force was over the
+                // limit only through its damping part, the spring keeps its
+                // length (setting it to the limit would turn damping into
+                // stored elastic energy, released later: an energy gain
+                // the property tests caught).
+                if kt > 0.0 {
+                    let len = (limit / kt).min(xi.norm());
+                    xi = if limit > 0.0 {
+                        -ft * (len / limit)
+                    } else {
+                        Vector3::zeros()
+                    };
+                } else {
+                    xi = Vector3::zeros();
+                }
                 out.sliding = true;
             }
             history.tangential = xi;

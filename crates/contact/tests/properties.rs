@@ -205,3 +205,56 @@ proptest! {
             "{} > {}", out.energy_after, out.energy_before);
     }
 }
+
+#[test]
+fn damped_sliding_creates_no_energy() {
+    // Found by `impact_never_gains_energy`: a 9 mm sphere spinning into a
+    // 0.1 mm one with a damped linear tangential spring gained 4 % of the
+    // relative kinetic energy when the Coulomb reset stretched the spring to
+    // the limit (turning damping into stored elastic energy). It must lose
+    // energy at every step size.
+    let spec = ContactSpec {
+        normal: NormalModel::Linear {
+            stiffness: 5.238_546_484_755_428_5e6,
+        },
+        tangential: TangentialModel::Linear {
+            stiffness: 1.571_563_945_426_628_5e6,
+        },
+        rolling: RollingModel::None,
+        restitution: 0.975_357_535_041_715_3,
+        mapping: DampingMapping::Tsuji,
+        friction: 0.731_941_484_322_783_6,
+        tangential_damping: true,
+        damping_quadrature: DampingQuadrature::StepAveraged,
+    };
+    let m = ContactModel::new(spec).unwrap();
+    let mat = Material::new(1e7, 0.0).unwrap();
+    let a = Sphere::new(0.009_037_390_093_875_542, 500.0, mat).unwrap();
+    let b = Sphere::new(0.0001, 500.0, mat).unwrap();
+    let pair = PairProperties::particle_particle(&a, &b);
+    let (v, ang) = (10.496_085_140_568_198_f64, 1.163_489_206_612_218_9_f64);
+    let tc = std::f64::consts::PI * (pair.m_eff / 5.238_546_484_755_428_5e6_f64).sqrt();
+    for k in [60.0, 240.0, 960.0] {
+        let o = simulate_impact(
+            &m,
+            &ImpactSetup {
+                a,
+                b: Target::Sphere(b),
+                velocity_a: Vector3::new(v * ang.sin(), 0.0, -v * ang.cos()),
+                omega_a: Vector3::new(0.0, 99.0, 0.0),
+                velocity_b: Vector3::zeros(),
+                omega_b: Vector3::zeros(),
+                dt: tc / k,
+                phase: 0.0,
+                scheme: Scheme::Predicted,
+            },
+        )
+        .unwrap();
+        assert!(
+            o.energy_after < o.energy_before,
+            "{k} steps per contact: {} -> {}",
+            o.energy_before,
+            o.energy_after
+        );
+    }
+}
