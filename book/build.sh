@@ -19,6 +19,8 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
 "$bin" verify wall-queries --sweep --json > "$tmp/walls.jsonl"
 "$bin" report "$tmp/walls.jsonl" --output "$gen/walls_sweep.md"
+"$bin" verify energy-conservation --sweep --json > "$tmp/energy.jsonl"
+"$bin" report "$tmp/energy.jsonl" --sweep-knob dt --output "$gen/energy_sweep.md"
 target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"
 target/release/examples/psychro_worked_numbers > "$tmp/psychro.md"

@@ -163,19 +163,32 @@ pub fn sweep_table(text: &str, knob: &str) -> Result<String, ReportError> {
         e.2 = e.2.max(cost);
         e.3 = e.3.max(steps);
     }
+    let with_cost = table.values().any(|r| r.2 > 0.0 || r.3 > 0.0);
     let mut out = String::new();
-    let _ = write!(out, "| {knob} | steps per contact | cost per impact (s) |");
+    let _ = write!(out, "| {knob} |");
+    if with_cost {
+        out.push_str(" steps per contact | cost per impact (s) |");
+    }
     for q in &quantities {
         let _ = write!(out, " {q} |");
     }
     out.push('\n');
-    out.push_str("|---|---|---|");
+    out.push_str("|---|");
+    if with_cost {
+        out.push_str("---|---|");
+    }
     for _ in &quantities {
         out.push_str("---|");
     }
     out.push('\n');
     for (_, (k, errs, cost, steps)) in table {
-        let _ = write!(out, "| {k:.4} | {steps} | {cost:.3e} |");
+        let kv = serde_json::Number::from_f64(k)
+            .map(Value::Number)
+            .unwrap_or(Value::Null);
+        let _ = write!(out, "| {} |", num(&kv));
+        if with_cost {
+            let _ = write!(out, " {steps} | {cost:.3e} |");
+        }
         for q in &quantities {
             let _ = write!(out, " {} |", errs.get(q).map(String::as_str).unwrap_or(""));
         }
@@ -195,7 +208,7 @@ mod tests {
         let t = tables(LINE).unwrap();
         assert!(t.contains("| q | 1.000000 | 1.001000 | 0.001000 (rel) | 0.005000 | yes |"));
         let s = sweep_table(LINE, "dt_over_rayleigh").unwrap();
-        assert!(s.contains("| 0.5000 |"));
+        assert!(s.contains("| 0.500000 |"), "{s}");
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! (the interface of DESIGN.md); `--sweep` repeats a case over its cost knob.
 
 mod chung_ooi;
+mod dem;
 mod drag;
 mod hertz;
 mod psychro;
@@ -138,6 +139,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(psychro::cases());
     v.extend(spray::cases());
     v.extend(walls::cases());
+    v.extend(dem::cases());
     v
 }
 

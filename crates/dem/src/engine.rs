@@ -1,0 +1,520 @@
+//! The DEM engine: velocity Verlet with rotation, Verlet lists from a cell
+//! grid, contact history that persists across rebuilds, wall contacts, and
+//! forces summed in a fixed order so that results are bit-identical for any
+//! thread count.
+//!
+//! One step:
+//! 1. half kick `v += dt/2 F/m`, `w += dt/2 T/I`; drift `x += dt v`;
+//! 2. rebuild the pair list when the largest displacement since the last
+//!    build exceeds half the skin (histories carried over by pair);
+//! 3. contact forces from the new positions and the velocities predicted to
+//!    the full step with the last force (`v + dt/2 F/m`, the scheme of
+//!    `granflow-contact`'s verification: second order in the damping), one
+//!    result per pair and per particle-wall contact, computed in parallel;
+//! 4. per particle, in a fixed order: gravity + external + wall + pair
+//!    forces; the second half kick.
+
+use granflow_contact::{
+    ContactForce, ContactHistory, ContactKinematics, ContactModel, Kernel, KernelVisitor, Material,
+    NormalLaw, PairProperties, RollingLaw, SphereMotion, TangentialLaw, WallMaterial,
+};
+use granflow_walls::{Touch, WallSet};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+use crate::error::{DemError, positive};
+use crate::grid::CellGrid;
+use crate::particles::Particles;
+
+/// Settings of a DEM run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DemConfig {
+    /// Time step (s).
+    pub dt: f64,
+    /// Verlet skin (m).
+    pub skin: f64,
+    /// Gravity (m/s2).
+    pub gravity: Vector3<f64>,
+    /// Lower corner of the domain (m).
+    pub lo: Vector3<f64>,
+    /// Upper corner of the domain (m).
+    pub hi: Vector3<f64>,
+    /// The particles' material.
+    pub material: Material,
+    /// The walls' material.
+    pub wall: WallMaterial,
+}
+
+/// Counters of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stats {
+    /// Steps taken.
+    pub steps: u64,
+    /// Pair-list rebuilds.
+    pub rebuilds: u64,
+    /// Pairs in the current list.
+    pub pairs: usize,
+    /// Particle-particle contacts (overlap > 0) in the last step.
+    pub contacts: usize,
+    /// Particle-wall contacts in the last step.
+    pub wall_contacts: usize,
+}
+
+type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
+type WallHist = Vec<(u32, u32, ContactHistory)>;
+
+/// The engine.
+pub struct Dem {
+    /// The particles.
+    pub particles: Particles,
+    /// The walls.
+    pub walls: WallSet,
+    model: ContactModel,
+    cfg: DemConfig,
+    e_pp: f64,
+    g_pp: f64,
+    e_pw: f64,
+    g_pw: f64,
+    grid: CellGrid,
+    pairs: Vec<(u32, u32)>,
+    hist: Vec<ContactHistory>,
+    pair_out: Vec<PairOut>,
+    inc_start: Vec<u32>,
+    inc: Vec<(u32, bool)>,
+    wall_hist: Vec<WallHist>,
+    wall_out: Vec<(Vector3<f64>, Vector3<f64>)>,
+    x_build: Vec<Vector3<f64>>,
+    v_pred: Vec<Vector3<f64>>,
+    w_pred: Vec<Vector3<f64>>,
+    stats: Stats,
+    time: f64,
+}
+
+fn pair_props(e: f64, g: f64, ra: f64, rb: f64, ma: f64, mb: f64) -> PairProperties {
+    let (ia, ib) = (1.4 * ma * ra * ra, 1.4 * mb * rb * rb); // I + m R^2 = 7/5 m R^2
+    PairProperties {
+        r_eff: ra * rb / (ra + rb),
+        m_eff: ma * mb / (ma + mb),
+        e_eff: e,
+        g_eff: g,
+        radius_a: ra,
+        radius_b: rb,
+        i_roll: ia * ib / (ia + ib),
+    }
+}
+
+impl Dem {
+    /// An engine over `particles` and `walls` with a contact model.
+    pub fn new(
+        particles: Particles,
+        walls: WallSet,
+        model: ContactModel,
+        cfg: DemConfig,
+    ) -> Result<Self, DemError> {
+        positive("dt", cfg.dt)?;
+        positive("skin", cfg.skin)?;
+        let span = cfg.hi - cfg.lo;
+        if span.min().is_nan() || span.min() <= 0.0 {
+            return Err(DemError::InvalidParameter {
+                name: "hi - lo",
+                value: span.min(),
+                expected: "a region of positive size",
+            });
+        }
+        // Effective moduli of one material, and against the walls.
+        let probe = granflow_contact::Sphere::new(1.0, 1.0, cfg.material)?;
+        let pp = PairProperties::particle_particle(&probe, &probe);
+        let pw = PairProperties::particle_wall(&probe, &cfg.wall);
+        let rmax = particles.radius.iter().cloned().fold(0.0, f64::max);
+        let grid = CellGrid::new(cfg.lo, cfg.hi, (2.0 * rmax + cfg.skin).max(1e-9));
+        let n = particles.len();
+        let mut dem = Self {
+            particles,
+            walls,
+            model,
+            cfg,
+            e_pp: pp.e_eff,
+            g_pp: pp.g_eff,
+            e_pw: pw.e_eff,
+            g_pw: pw.g_eff,
+            grid,
+            pairs: Vec::new(),
+            hist: Vec::new(),
+            pair_out: Vec::new(),
+            inc_start: Vec::new(),
+            inc: Vec::new(),
+            wall_hist: vec![Vec::new(); n],
+            wall_out: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            x_build: Vec::new(),
+            v_pred: vec![Vector3::zeros(); n],
+            w_pred: vec![Vector3::zeros(); n],
+            stats: Stats::default(),
+            time: 0.0,
+        };
+        dem.check_bounds()?;
+        dem.rebuild();
+        Ok(dem)
+    }
+
+    /// Refuse initial overlaps above `tolerance` (m) and particles inside walls.
+    pub fn check_initial(&self, tolerance: f64) -> Result<(), DemError> {
+        let p = &self.particles;
+        for &(i, j) in &self.pairs {
+            let (i, j) = (i as usize, j as usize);
+            let ov = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+            if ov > tolerance {
+                return Err(DemError::InitialOverlap {
+                    i,
+                    j,
+                    overlap: ov,
+                    tolerance,
+                });
+            }
+        }
+        let mut ts: Vec<Touch> = Vec::new();
+        for i in 0..p.len() {
+            for (w, wall) in self.walls.walls().iter().enumerate() {
+                ts.clear();
+                wall.touches(&p.position[i], p.radius[i], &mut ts);
+                if let Some(t) = ts.iter().find(|t| p.radius[i] - t.distance > tolerance) {
+                    return Err(DemError::InsideWall {
+                        i,
+                        wall: w,
+                        overlap: p.radius[i] - t.distance,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Check the time step against the Rayleigh step (at most 30 %) and the
+    /// Hertz contact time at `v_max` (at least 10 steps per contact).
+    pub fn check_time_step(&self, v_max: f64) -> Result<(), DemError> {
+        let p = &self.particles;
+        let dt = self.cfg.dt;
+        for i in 0..p.len() {
+            let s = granflow_contact::Sphere::new(
+                p.radius[i],
+                p.mass[i] / (4.0 / 3.0 * std::f64::consts::PI * p.radius[i].powi(3)),
+                self.cfg.material,
+            )?;
+            let ray = granflow_contact::rayleigh_time_step(&s);
+            if dt > 0.3 * ray {
+                return Err(DemError::TimeStep {
+                    dt,
+                    limit: 0.3 * ray,
+                    why: "30 % of the Rayleigh step",
+                });
+            }
+            let pair = PairProperties::particle_particle(&s, &s);
+            let tc = granflow_contact::hertz_impact(&pair, v_max)?.duration;
+            if dt > tc / 10.0 {
+                return Err(DemError::TimeStep {
+                    dt,
+                    limit: tc / 10.0,
+                    why: "a tenth of the Hertz contact time at v_max",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Counters.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &DemConfig {
+        &self.cfg
+    }
+
+    fn check_bounds(&self) -> Result<(), DemError> {
+        let (lo, hi) = (self.cfg.lo, self.cfg.hi);
+        let out: Vec<usize> = (0..self.particles.len())
+            .filter(|&i| {
+                let x = self.particles.position[i];
+                !(0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k])
+            })
+            .collect();
+        if let Some(&first) = out.first() {
+            let x = self.particles.position[first];
+            return Err(DemError::OutOfBounds {
+                count: out.len(),
+                first,
+                position: [x.x, x.y, x.z],
+            });
+        }
+        Ok(())
+    }
+
+    fn rebuild(&mut self) {
+        let p = &self.particles;
+        let new = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
+        // Carry histories over by pair (both lists are sorted).
+        let mut hist = vec![ContactHistory::default(); new.len()];
+        let mut k = 0;
+        for (m, pr) in new.iter().enumerate() {
+            while k < self.pairs.len() && self.pairs[k] < *pr {
+                k += 1;
+            }
+            if k < self.pairs.len() && self.pairs[k] == *pr {
+                hist[m] = self.hist[k];
+            }
+        }
+        let n = p.len();
+        let mut count = vec![0u32; n + 1];
+        for &(i, j) in &new {
+            count[i as usize + 1] += 1;
+            count[j as usize + 1] += 1;
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        let mut fill = count.clone();
+        let mut inc = vec![(0u32, false); 2 * new.len()];
+        for (k, &(i, j)) in new.iter().enumerate() {
+            inc[fill[i as usize] as usize] = (k as u32, true);
+            fill[i as usize] += 1;
+            inc[fill[j as usize] as usize] = (k as u32, false);
+            fill[j as usize] += 1;
+        }
+        self.pair_out = vec![(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); new.len()];
+        self.pairs = new;
+        self.hist = hist;
+        self.inc_start = count;
+        self.inc = inc;
+        self.x_build = p.position.clone();
+        self.stats.rebuilds += 1;
+        self.stats.pairs = self.pairs.len();
+    }
+
+    /// Advance one step.
+    pub fn step(&mut self) -> Result<(), DemError> {
+        let dt = self.cfg.dt;
+        let h = 0.5 * dt;
+        {
+            let p = &mut self.particles;
+            let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
+            let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
+            x.par_iter_mut()
+                .zip(v.par_iter_mut())
+                .zip(w.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, ((x, v), w))| {
+                    *v += f[i] * (h / m[i]);
+                    *w += t[i] * (h / ii[i]);
+                    *x += *v * dt;
+                });
+        }
+        self.check_bounds()?;
+        let half_skin = 0.5 * self.cfg.skin;
+        let moved = self
+            .particles
+            .position
+            .par_iter()
+            .zip(self.x_build.par_iter())
+            .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin);
+        if moved || self.pairs.is_empty() && self.stats.steps == 0 {
+            self.rebuild();
+        }
+        // Velocities predicted to the full step for the velocity-dependent forces.
+        {
+            let p = &self.particles;
+            self.v_pred
+                .par_iter_mut()
+                .zip(self.w_pred.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (vp, wp))| {
+                    *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
+                    *wp = p.omega[i] + p.torque[i] * (h / p.inertia[i]);
+                });
+        }
+        let model = self.model;
+        model.dispatch(Forces { dem: self });
+        {
+            let p = &mut self.particles;
+            let (v, w) = (&mut p.velocity, &mut p.omega);
+            let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
+            v.par_iter_mut()
+                .zip(w.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (v, w))| {
+                    *v += f[i] * (h / m[i]);
+                    *w += t[i] * (h / ii[i]);
+                });
+        }
+        self.time += dt;
+        self.stats.steps += 1;
+        Ok(())
+    }
+
+    /// Run `n` steps.
+    pub fn run(&mut self, n: usize) -> Result<(), DemError> {
+        for _ in 0..n {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    /// Elastic energy stored in the normal Hertz springs of all contacts,
+    /// `(2/5) k_n delta^(5/2)` with `k_n = 4/3 E* sqrt(R*)` (J); with the Hertz
+    /// normal law and no tangential spring this closes the energy balance.
+    pub fn hertz_elastic_energy(&self) -> f64 {
+        let p = &self.particles;
+        let pairs: f64 = self
+            .pairs
+            .iter()
+            .map(|&(i, j)| {
+                let (i, j) = (i as usize, j as usize);
+                let d = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+                if d > 0.0 {
+                    let r = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+                    0.4 * 4.0 / 3.0 * self.e_pp * r.sqrt() * d.powf(2.5)
+                } else {
+                    0.0
+                }
+            })
+            .sum();
+        let mut walls = 0.0;
+        let mut ts: Vec<Touch> = Vec::new();
+        for i in 0..p.len() {
+            for wall in self.walls.walls() {
+                ts.clear();
+                wall.touches(&p.position[i], p.radius[i], &mut ts);
+                for t in &ts {
+                    let d = p.radius[i] - t.distance;
+                    if d > 0.0 {
+                        walls += 0.4 * 4.0 / 3.0 * self.e_pw * p.radius[i].sqrt() * d.powf(2.5);
+                    }
+                }
+            }
+        }
+        pairs + walls
+    }
+}
+
+/// The force evaluation, monomorphised on the contact kernel.
+struct Forces<'a> {
+    dem: &'a mut Dem,
+}
+
+impl KernelVisitor for Forces<'_> {
+    type Output = ();
+    fn visit<N: NormalLaw, T: TangentialLaw, R: RollingLaw>(self, k: &Kernel<N, T, R>) {
+        let d = self.dem;
+        let dt = d.cfg.dt;
+        let p = &d.particles;
+        let (vp, wp) = (&d.v_pred, &d.w_pred);
+        let (e_pp, g_pp, e_pw, g_pw) = (d.e_pp, d.g_pp, d.e_pw, d.g_pw);
+        let motion = |i: usize| SphereMotion {
+            position: p.position[i],
+            velocity: vp[i],
+            omega: wp[i],
+            radius: p.radius[i],
+        };
+        // Pairs.
+        let pairs = &d.pairs;
+        let contacts: usize = d
+            .pair_out
+            .par_iter_mut()
+            .zip(d.hist.par_iter_mut())
+            .enumerate()
+            .map(|(n, (out, hist))| {
+                let (i, j) = (pairs[n].0 as usize, pairs[n].1 as usize);
+                let pair = pair_props(e_pp, g_pp, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+                let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
+                    Some(kin) => k.evaluate(&pair, &kin, hist, dt),
+                    None => ContactForce::default(),
+                };
+                *out = (cf.force, cf.torque_a, cf.torque_b);
+                usize::from(cf.normal_force > 0.0)
+            })
+            .sum();
+        // Walls: per particle, histories matched by (wall, feature).
+        let walls = &d.walls;
+        let wall_contacts: usize = d
+            .wall_out
+            .par_iter_mut()
+            .zip(d.wall_hist.par_iter_mut())
+            .enumerate()
+            .map(|(i, (out, wh))| {
+                let r = p.radius[i];
+                let m = motion(i);
+                let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
+                let old = std::mem::take(wh);
+                let mut ts: Vec<Touch> = Vec::new();
+                let pair = PairProperties {
+                    r_eff: r,
+                    m_eff: p.mass[i],
+                    e_eff: e_pw,
+                    g_eff: g_pw,
+                    radius_a: r,
+                    radius_b: 0.0,
+                    i_roll: 1.4 * p.mass[i] * r * r,
+                };
+                for (wi, wall) in walls.walls().iter().enumerate() {
+                    ts.clear();
+                    wall.touches(&p.position[i], r, &mut ts);
+                    for touch in &ts {
+                        let overlap = r - touch.distance;
+                        if overlap <= 0.0 {
+                            continue;
+                        }
+                        let mut hist = old
+                            .iter()
+                            .find(|(w, fe, _)| *w == wi as u32 && *fe == touch.feature)
+                            .map(|x| x.2)
+                            .unwrap_or_default();
+                        let kin = ContactKinematics::sphere_wall(
+                            &m,
+                            touch.normal,
+                            overlap,
+                            wall.velocity_at(&touch.point),
+                        );
+                        let cf = k.evaluate(&pair, &kin, &mut hist, dt);
+                        f += cf.force;
+                        t += cf.torque_a;
+                        wh.push((wi as u32, touch.feature, hist));
+                    }
+                }
+                *out = (f, t);
+                wh.len()
+            })
+            .sum();
+        // Accumulate in a fixed order.
+        let g = d.cfg.gravity;
+        let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
+        let pm = &mut d.particles;
+        let (force, torque) = (&mut pm.force, &mut pm.torque);
+        let (mass, ef, et) = (&pm.mass, &pm.external_force, &pm.external_torque);
+        force
+            .par_iter_mut()
+            .zip(torque.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (f, t))| {
+                let mut fs = g * mass[i] + ef[i] + wall_out[i].0;
+                let mut ts = et[i] + wall_out[i].1;
+                for &(k, is_a) in &inc[inc_start[i] as usize..inc_start[i + 1] as usize] {
+                    let (pf, ta, tb) = pair_out[k as usize];
+                    if is_a {
+                        fs += pf;
+                        ts += ta;
+                    } else {
+                        fs -= pf;
+                        ts += tb;
+                    }
+                }
+                *f = fs;
+                *t = ts;
+            });
+        d.stats.contacts = contacts;
+        d.stats.wall_contacts = wall_contacts;
+    }
+}

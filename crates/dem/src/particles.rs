@@ -1,0 +1,118 @@
+//! The particle store: structure of arrays, with extra per-particle columns
+//! that other crates attach (moisture, spray residence, external force...)
+//! without the core knowing them.
+
+use nalgebra::Vector3;
+
+use crate::error::{DemError, positive};
+
+/// Handle of an extra `f64` column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FieldId(usize);
+
+/// Spheres, one entry per particle in every array.
+#[derive(Debug, Clone, Default)]
+pub struct Particles {
+    /// Centres (m).
+    pub position: Vec<Vector3<f64>>,
+    /// Velocities (m/s).
+    pub velocity: Vec<Vector3<f64>>,
+    /// Angular velocities (rad/s).
+    pub omega: Vec<Vector3<f64>>,
+    /// Forces of the last evaluation (N).
+    pub force: Vec<Vector3<f64>>,
+    /// Torques of the last evaluation (N m).
+    pub torque: Vec<Vector3<f64>>,
+    /// External force added by a caller each step (N): drag, buoyancy.
+    pub external_force: Vec<Vector3<f64>>,
+    /// External torque added by a caller each step (N m).
+    pub external_torque: Vec<Vector3<f64>>,
+    /// Radii (m).
+    pub radius: Vec<f64>,
+    /// Masses (kg).
+    pub mass: Vec<f64>,
+    /// Moments of inertia, 2/5 m R^2 (kg m2).
+    pub inertia: Vec<f64>,
+    names: Vec<String>,
+    fields: Vec<Vec<f64>>,
+}
+
+impl Particles {
+    /// An empty store.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.position.len()
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.position.is_empty()
+    }
+
+    /// Add a sphere of `radius` (m) and `density` (kg/m3) at rest; its index.
+    pub fn push(
+        &mut self,
+        position: Vector3<f64>,
+        radius: f64,
+        density: f64,
+    ) -> Result<usize, DemError> {
+        let r = positive("radius", radius)?;
+        let rho = positive("density", density)?;
+        if !position.iter().all(|x| x.is_finite()) {
+            return Err(DemError::InvalidParameter {
+                name: "position",
+                value: position.norm(),
+                expected: "finite",
+            });
+        }
+        let m = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) * rho;
+        self.position.push(position);
+        self.velocity.push(Vector3::zeros());
+        self.omega.push(Vector3::zeros());
+        self.force.push(Vector3::zeros());
+        self.torque.push(Vector3::zeros());
+        self.external_force.push(Vector3::zeros());
+        self.external_torque.push(Vector3::zeros());
+        self.radius.push(r);
+        self.mass.push(m);
+        self.inertia.push(0.4 * m * r * r);
+        for f in &mut self.fields {
+            f.push(0.0);
+        }
+        Ok(self.len() - 1)
+    }
+
+    /// Attach (or find) an extra column named `name`, zero-filled.
+    pub fn field(&mut self, name: &str) -> FieldId {
+        if let Some(k) = self.names.iter().position(|n| n == name) {
+            return FieldId(k);
+        }
+        self.names.push(name.to_string());
+        self.fields.push(vec![0.0; self.len()]);
+        FieldId(self.fields.len() - 1)
+    }
+
+    /// The column's values.
+    pub fn values(&self, id: FieldId) -> &[f64] {
+        &self.fields[id.0]
+    }
+
+    /// The column's values, mutable.
+    pub fn values_mut(&mut self, id: FieldId) -> &mut [f64] {
+        &mut self.fields[id.0]
+    }
+
+    /// Kinetic energy, translational and rotational (J).
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.len())
+            .map(|i| {
+                0.5 * self.mass[i] * self.velocity[i].norm_squared()
+                    + 0.5 * self.inertia[i] * self.omega[i].norm_squared()
+            })
+            .sum()
+    }
+}
