@@ -209,96 +209,55 @@ fn psychrometrics(opts: &Options) -> Vec<Quantity> {
         ];
         out.extend(q.into_iter().map(|q| q.param("T_C", tc).param("W", w)));
     }
-    // Property tables (CoolProp 8.0.0). Tolerances: twice the deviation
-    // quoted in each correlation's doc comment.
-    let (h, rows) = csv(AIR);
-    for r in &rows {
-        let t = r[col(&h, "T_K")];
-        for (name, reference, value, tol) in [
-            ("air_cp", r[col(&h, "cp_J_kgK")], props::air_cp(t), 4e-5),
-            (
-                "air_viscosity",
-                r[col(&h, "mu_Pa_s")],
-                props::air_viscosity(t),
-                2.4e-2,
-            ),
+    // Property tables (CoolProp 8.0.0).
+    table(
+        &mut out,
+        AIR,
+        &[
+            ("air_cp", "cp_J_kgK", props::air_cp, 4e-5),
+            ("air_viscosity", "mu_Pa_s", props::air_viscosity, 2.4e-2),
             (
                 "air_conductivity",
-                r[col(&h, "k_W_mK")],
-                props::air_conductivity(t),
+                "k_W_mK",
+                props::air_conductivity,
                 3.4e-2,
             ),
-        ] {
-            let v = value.expect("table inside the valid range");
-            out.push(
-                Quantity::new(C, format!("{name}/T{t}"), reference, v, tol, 0.0).param("T_K", t),
-            );
-        }
-    }
-    let (h, rows) = csv(VAPOUR);
-    for r in &rows {
-        let t = r[col(&h, "T_K")];
-        for (name, reference, value, tol) in [
-            (
-                "vapour_cp",
-                r[col(&h, "cp_J_kgK")],
-                props::vapour_cp(t),
-                1.2e-3,
-            ),
+        ],
+    );
+    table(
+        &mut out,
+        VAPOUR,
+        &[
+            ("vapour_cp", "cp_J_kgK", props::vapour_cp, 1.2e-3),
             (
                 "vapour_viscosity",
-                r[col(&h, "mu_Pa_s")],
-                props::vapour_viscosity(t),
+                "mu_Pa_s",
+                props::vapour_viscosity,
                 5.4e-3,
             ),
             (
                 "vapour_conductivity",
-                r[col(&h, "k_W_mK")],
-                props::vapour_conductivity(t),
+                "k_W_mK",
+                props::vapour_conductivity,
                 2.2e-3,
             ),
-        ] {
-            let v = value.expect("table inside the valid range");
-            out.push(
-                Quantity::new(C, format!("{name}/T{t}"), reference, v, tol, 0.0).param("T_K", t),
-            );
-        }
-    }
-    let (h, rows) = csv(LIQUID);
-    for r in &rows {
-        let t = r[col(&h, "T_K")];
-        for (name, reference, value, tol) in [
-            (
-                "liquid_density",
-                r[col(&h, "rho_kg_m3")],
-                props::liquid_density(t),
-                1e-4,
-            ),
-            (
-                "liquid_cp",
-                r[col(&h, "cp_J_kgK")],
-                props::liquid_cp(t),
-                3.4e-4,
-            ),
-            (
-                "latent_heat",
-                r[col(&h, "h_fg_J_kg")],
-                props::latent_heat(t),
-                1.2e-5,
-            ),
+        ],
+    );
+    table(
+        &mut out,
+        LIQUID,
+        &[
+            ("liquid_density", "rho_kg_m3", props::liquid_density, 1e-4),
+            ("liquid_cp", "cp_J_kgK", props::liquid_cp, 3.4e-4),
+            ("latent_heat", "h_fg_J_kg", props::latent_heat, 1.2e-5),
             (
                 "p_sat_if97_liquid_table",
-                r[col(&h, "p_sat_Pa")],
-                SaturationCurve::Iapws97.pressure(t),
+                "p_sat_Pa",
+                |t| SaturationCurve::Iapws97.pressure(t),
                 2.5e-4,
             ),
-        ] {
-            let v = value.expect("table inside the valid range");
-            out.push(
-                Quantity::new(C, format!("{name}/T{t}"), reference, v, tol, 0.0).param("T_K", t),
-            );
-        }
-    }
+        ],
+    );
     // Diffusivity: Massman (1998) review value at 273.15 K, 1 atm,
     // 2.178e-5 m2/s; Marrero & Mason lie 4 % below it: tolerance 5 %.
     let d = props::vapour_diffusivity(273.15, 101_325.0).expect("in range");
@@ -311,6 +270,33 @@ fn psychrometrics(opts: &Options) -> Vec<Quantity> {
         0.0,
     ));
     out
+}
+
+/// A property of temperature with its checked range.
+type Property = fn(f64) -> Result<f64, PsychroError>;
+
+/// One quantity per row and property of a CoolProp table: (name, column,
+/// property, tolerance). Tolerances: twice the deviation quoted in each
+/// correlation's doc comment.
+fn table(out: &mut Vec<Quantity>, text: &str, checks: &[(&str, &str, Property, f64)]) {
+    let (h, rows) = csv(text);
+    for r in &rows {
+        let t = r[col(&h, "T_K")];
+        for &(name, column, property, tol) in checks {
+            let v = property(t).expect("table inside the valid range");
+            out.push(
+                Quantity::new(
+                    "psychrometrics",
+                    format!("{name}/T{t}"),
+                    r[col(&h, column)],
+                    v,
+                    tol,
+                    0.0,
+                )
+                .param("T_K", t),
+            );
+        }
+    }
 }
 
 const LUMPED_D: f64 = 3.6e-3;
