@@ -15,7 +15,7 @@ use granflow_contact::{
 };
 use granflow_dem::fill::{Rng, random_fill};
 use granflow_dem::{Dem, DemConfig, Particles};
-use granflow_walls::{Primitive, Wall, WallSet};
+use granflow_walls::{End, Frame, Primitive, Side, Touch, Wall, WallSet};
 use nalgebra::Vector3;
 
 use super::{Case, Options, Quantity, timed};
@@ -33,6 +33,12 @@ pub fn cases() -> Vec<Case> {
             description: "1,000 elastic frictionless particles in a box: drift of kinetic + Hertz elastic energy, and its order in dt",
             run: energy,
             sweep: Some(energy_sweep),
+        },
+        Case {
+            name: "settled-bed",
+            description: "5,000 of the paper's particles poured into a 0.07 m cylinder and settled: bulk packing, base force against weight (Janssen), kinetic energy decay",
+            run: settled,
+            sweep: None,
         },
         Case {
             name: "two-thread-determinism",
@@ -306,6 +312,189 @@ fn determinism(opts: &Options) -> Vec<Quantity> {
             wall,
         )
         .param("particles", a.len())
+        .param("steps", steps),
+    ]
+}
+
+/// Pour `n` of the paper's particles into a cylinder of diameter `d` and let
+/// them settle for `t_settle` s.
+fn settled(opts: &Options) -> Vec<Quantity> {
+    const C: &str = "settled-bed";
+    let (n, d) = if opts.quick {
+        (1_000usize, 0.035)
+    } else {
+        (5_000, 0.07)
+    };
+    let r: f64 = 1.5e-3;
+    let radius = 0.5 * d;
+    // Loose random fill at about 20 % solids, then free fall and settling.
+    let vol = n as f64 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let fill_h = vol / (0.2 * std::f64::consts::PI * (radius - r) * (radius - r));
+    let mut walls = WallSet::new();
+    walls.push(
+        Wall::primitive(Primitive::Plane {
+            point: Vector3::zeros(),
+            normal: Vector3::z(),
+        })
+        .expect("valid"),
+    );
+    let frame = Frame::new(Vector3::zeros(), Vector3::z()).expect("valid");
+    walls.push(
+        Wall::primitive(Primitive::Cylinder {
+            frame,
+            radius,
+            length: fill_h + 0.02,
+            side: Side::Inside,
+            ends: [End::Free; 2],
+        })
+        .expect("valid"),
+    );
+    // The box fill keeps clear of the walls, so every sphere lands inside the
+    // cylinder.
+    let mut p = Particles::new();
+    let side = radius - r;
+    random_fill(
+        &mut p,
+        &walls,
+        Vector3::new(-side, -side, 0.0),
+        Vector3::new(side, side, fill_h),
+        n,
+        |_| r,
+        1500.0,
+        2e-4,
+        5,
+    )
+    .expect("loose fill fits");
+    let n = p.len();
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).expect("valid");
+    let cfg = config(
+        2e-6,
+        Vector3::new(-radius - 0.01, -radius - 0.01, -0.01),
+        Vector3::new(radius + 0.01, radius + 0.01, fill_h + 0.03),
+        9.81,
+    );
+    let mut dem = Dem::new(p, walls, model, cfg).expect("valid");
+    let fall = (2.0 * fill_h / 9.81).sqrt();
+    let steps = ((fall + 0.08) / 2e-6) as usize;
+    let (ke_peak, wall) = timed(|| {
+        let mut peak = 0.0f64;
+        for _ in 0..steps / 1000 {
+            dem.run(1000).expect("stays in the vessel");
+            peak = peak.max(dem.particles.kinetic_energy());
+        }
+        peak
+    });
+    let pt = &dem.particles;
+    let weight: f64 = pt.mass.iter().sum::<f64>() * 9.81;
+    // Base force: the Hertz elastic force of every particle-plate contact
+    // (the bed is at rest: damping and inertia are negligible).
+    let base = &dem.walls.walls()[0];
+    let mut ts: Vec<Touch> = Vec::new();
+    let mut base_force = 0.0;
+    let e_star = PairProperties::particle_wall(
+        &Sphere::new(r, 1500.0, material()).expect("valid"),
+        &WallMaterial::Rigid,
+    )
+    .e_eff;
+    for i in 0..pt.len() {
+        ts.clear();
+        base.touches(&pt.position[i], r, &mut ts);
+        for t in &ts {
+            let delta = r - t.distance;
+            if delta > 0.0 {
+                base_force += 4.0 / 3.0 * e_star * r.sqrt() * delta.powf(1.5);
+            }
+        }
+    }
+    // Bulk packing: the solid fraction of a core away from the wall, base and
+    // surface (3 diameters), by sphere-slab volume intersection sampled on a
+    // fine grid of points.
+    let top = pt.position.iter().map(|x| x.z).fold(0.0, f64::max);
+    let (z0, z1, rc) = (6.0 * r + 3.0 * r, top - 6.0 * r, radius - 6.0 * r);
+    let mut inside = 0usize;
+    let mut total = 0usize;
+    let mut grid = std::collections::HashMap::<[i64; 3], Vec<usize>>::new();
+    let cell = 2.0 * r;
+    let key = |x: &Vector3<f64>| {
+        [
+            (x.x / cell).floor() as i64,
+            (x.y / cell).floor() as i64,
+            (x.z / cell).floor() as i64,
+        ]
+    };
+    for (i, x) in pt.position.iter().enumerate() {
+        grid.entry(key(x)).or_default().push(i);
+    }
+    let h = r / 4.0;
+    let mut z = z0;
+    while z < z1 {
+        let mut y = -rc;
+        while y < rc {
+            let mut x = -rc;
+            while x < rc {
+                if x * x + y * y < rc * rc {
+                    total += 1;
+                    let q = Vector3::new(x, y, z);
+                    let c = key(&q);
+                    let mut hit = false;
+                    'n: for dz in -1..=1 {
+                        for dy in -1..=1 {
+                            for dx in -1..=1 {
+                                if let Some(l) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
+                                    if l.iter()
+                                        .any(|&j| (pt.position[j] - q).norm_squared() < r * r)
+                                    {
+                                        hit = true;
+                                        break 'n;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    inside += usize::from(hit);
+                }
+                x += h;
+            }
+            y += h;
+        }
+        z += h;
+    }
+    let packing = inside as f64 / total.max(1) as f64;
+    let ke = pt.kinetic_energy();
+    let potential = weight * top;
+    vec![
+        // Poured frictional spheres (mu = 0.1) pack between random loose and
+        // random close packing; the band 0.60-0.63 (frictional
+        // jamming, e.g. Silbert, Soft Matter 6 (2010) 2918) widened to
+        // 0.58-0.64 for a poured bed and the sampling of a small core.
+        Quantity::new(C, "bulk_packing_fraction", 0.61, packing, 0.05, wall)
+            .param("particles", n)
+            .param("cylinder_diameter_m", d)
+            .param("bed_height_m", top)
+            .param("core_samples", total),
+        // Janssen: a bed of H/D ~ 0.3 hangs at most a few % of its weight on
+        // the wall (full mobilisation, K = 0.5, mu_w = 0.1: 3 %): base force
+        // within 5 % of the weight.
+        Quantity::new(
+            C,
+            "base_force_over_weight",
+            1.0,
+            base_force / weight,
+            5e-2,
+            wall,
+        )
+        .param("weight_N", weight),
+        // Settled: kinetic energy below 1e-3 of its peak during the fall
+        // (what remains is the rattling of an e = 0.8 bed, decaying).
+        Quantity::absolute(
+            C,
+            "kinetic_energy_over_peak",
+            0.0,
+            ke / ke_peak.max(1e-300),
+            1e-3,
+            wall,
+        )
+        .param("potential_scale_J", potential)
         .param("steps", steps),
     ]
 }

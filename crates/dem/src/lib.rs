@@ -14,8 +14,7 @@
 //! - [`fill`]: seeded random and lattice filling.
 //!
 //! Not yet: memory re-sorting of particles by cell, removal of particles
-//! leaving the domain (an error now), the settled-bed and LIGGGHTS
-//! comparisons of its issue.
+//! leaving the domain (an error now).
 
 pub mod engine;
 pub mod error;
