@@ -440,13 +440,13 @@ fn settled(opts: &Options) -> Vec<Quantity> {
                     'n: for dz in -1..=1 {
                         for dy in -1..=1 {
                             for dx in -1..=1 {
-                                if let Some(l) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
-                                    if l.iter()
+                                let near = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]);
+                                if near.is_some_and(|l| {
+                                    l.iter()
                                         .any(|&j| (pt.position[j] - q).norm_squared() < r * r)
-                                    {
-                                        hit = true;
-                                        break 'n;
-                                    }
+                                }) {
+                                    hit = true;
+                                    break 'n;
                                 }
                             }
                         }
