@@ -1,0 +1,204 @@
+//! Hard cases of the DEM engine.
+
+use granflow_contact::{ContactModel, ContactSpec, Material, PairProperties, Sphere, WallMaterial};
+use granflow_dem::fill::lattice_fill;
+use granflow_dem::*;
+use granflow_walls::{Frame, Primitive, Rim, Wall, WallSet};
+use nalgebra::Vector3;
+
+const R: f64 = 1.5e-3;
+
+fn cfg(lo: Vector3<f64>, hi: Vector3<f64>, g: f64) -> DemConfig {
+    DemConfig {
+        dt: 2e-6,
+        skin: 3e-4,
+        gravity: Vector3::new(0.0, 0.0, -g),
+        lo,
+        hi,
+        material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
+        wall: WallMaterial::Rigid,
+    }
+}
+
+fn plate() -> WallSet {
+    let mut w = WallSet::new();
+    w.push(
+        Wall::primitive(Primitive::Plane {
+            point: Vector3::zeros(),
+            normal: Vector3::z(),
+        })
+        .unwrap(),
+    );
+    w
+}
+
+#[test]
+fn column_of_100_settles_to_the_hertz_height_and_does_not_creep() {
+    // Contact k from the top carries k weights: delta_k = (k m g / k_n)^(2/3),
+    // k_n = 4/3 E* sqrt(R*); the base contact has the rigid-wall E* and R* = R.
+    let n = 100;
+    let mut p = Particles::new();
+    for k in 0..n {
+        p.push(Vector3::new(0.0, 0.0, R + 2.0 * R * k as f64), R, 1500.0)
+            .unwrap();
+    }
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.5, 0.1)).unwrap();
+    let mut dem = Dem::new(
+        p,
+        plate(),
+        model,
+        cfg(Vector3::repeat(-0.01), Vector3::new(0.01, 0.01, 0.31), 9.81),
+    )
+    .unwrap();
+    let s = Sphere::new(R, 1500.0, Material::from_shear_modulus(1e8, 0.25).unwrap()).unwrap();
+    let pp = PairProperties::particle_particle(&s, &s);
+    let pw = PairProperties::particle_wall(&s, &WallMaterial::Rigid);
+    let w = s.mass() * 9.81;
+    let kpp = 4.0 / 3.0 * pp.e_eff * pp.r_eff.sqrt();
+    let kpw = 4.0 / 3.0 * pw.e_eff * pw.r_eff.sqrt();
+    let mut top = R + 2.0 * R * (n - 1) as f64 - ((n as f64) * w / kpw).powf(2.0 / 3.0);
+    for k in 1..n {
+        top -= (k as f64 * w / kpp).powf(2.0 / 3.0);
+    }
+    // The soft top contacts (little load, weak delta^1/4 damping) ring with a
+    // period of about 0.15 s: average the top height over two windows of
+    // 0.15 s after 0.3 s.
+    dem.run(150_000).unwrap();
+    let mut mean = [0.0; 2];
+    for m in &mut mean {
+        for _ in 0..150 {
+            dem.run(500).unwrap();
+            *m += dem.particles.position[n - 1].z / 150.0;
+        }
+    }
+    let z2 = dem.particles.position[n - 1];
+    // The mean top within 1 % of the total compression (about 0.16 mm) of Hertz's value.
+    let compression = R + 2.0 * R * (n - 1) as f64 - top;
+    assert!(
+        (mean[1] - top).abs() < 1e-2 * compression,
+        "top {} vs Hertz {top} (compression {compression})",
+        mean[1]
+    );
+    // No creep between the windows (1 % of the compression), and upright.
+    assert!(
+        (mean[1] - mean[0]).abs() < 1e-2 * compression,
+        "crept {}",
+        mean[1] - mean[0]
+    );
+    assert!(z2.x.abs() < 1e-12 && z2.y.abs() < 1e-12);
+}
+
+#[test]
+fn fast_particle_into_a_dense_bed_stays_bounded() {
+    // 11 m/s into a touching lattice bed: overlaps stay below the Hertz value
+    // for 11 m/s pair impacts (1.61e-4 m) with margin, nothing leaves.
+    let mut p = Particles::new();
+    let l = 0.03;
+    lattice_fill(
+        &mut p,
+        &WallSet::new(),
+        Vector3::zeros(),
+        Vector3::new(l, l, 0.015),
+        10_000,
+        R,
+        1500.0,
+        0.0,
+    )
+    .unwrap();
+    let i = p
+        .push(Vector3::new(0.5 * l, 0.5 * l, 0.03), R, 1500.0)
+        .unwrap();
+    p.velocity[i] = Vector3::new(0.0, 0.0, -11.0);
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap();
+    let mut dem = Dem::new(
+        p,
+        plate(),
+        model,
+        cfg(
+            Vector3::repeat(-0.02),
+            Vector3::new(l + 0.02, l + 0.02, 0.1),
+            9.81,
+        ),
+    )
+    .unwrap();
+    let mut worst = 0.0f64;
+    for _ in 0..20 {
+        dem.run(100).unwrap();
+        let x = &dem.particles.position;
+        for a in 0..x.len() {
+            for b in (a + 1)..x.len() {
+                let d = (x[a] - x[b]).norm();
+                if d < 2.0 * R {
+                    worst = worst.max(2.0 * R - d);
+                }
+            }
+        }
+    }
+    assert!(worst < 1.61e-4, "overlap {worst}");
+    assert!(dem.particles.kinetic_energy().is_finite());
+}
+
+#[test]
+fn all_particles_in_one_cell() {
+    // 27 particles in a cluster smaller than one grid cell would hold if the
+    // domain were one cell: every pair is found.
+    let mut p = Particles::new();
+    for k in 0..27 {
+        let (i, j, l) = (k % 3, (k / 3) % 3, k / 9);
+        p.push(
+            Vector3::new(i as f64, j as f64, l as f64) * 2.0 * R,
+            R,
+            1500.0,
+        )
+        .unwrap();
+    }
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap();
+    let dem = Dem::new(
+        p,
+        WallSet::new(),
+        model,
+        cfg(Vector3::repeat(-R), Vector3::repeat(5.0 * R + 1e-3), 0.0),
+    )
+    .unwrap();
+    // Touching neighbours in a 3x3x3 cube: 3 * 3 * 3 * ... = 54 pairs at
+    // distance 2R, all within the skin.
+    assert!(dem.stats().pairs >= 54, "{}", dem.stats().pairs);
+}
+
+#[test]
+fn particle_wedged_under_the_draft_tube_rim() {
+    // A particle squeezed between the plate and a rounded tube rim 2.999 mm
+    // above it: both contacts hold, nothing blows up, the overlaps stay at
+    // their static values.
+    let mut w = plate();
+    let frame = Frame::new(Vector3::new(0.0, 0.0, 2.999e-3 - 0.0), Vector3::z()).unwrap();
+    w.push(
+        Wall::primitive(Primitive::Tube {
+            frame,
+            inner: 0.025,
+            outer: 0.027,
+            length: 0.2,
+            rim: Rim::Rounded,
+        })
+        .unwrap(),
+    );
+    let mut p = Particles::new();
+    // Under the rim's lowest point (rho = 26 mm).
+    p.push(Vector3::new(0.026, 0.0, R), R, 1500.0).unwrap();
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap();
+    let mut dem = Dem::new(
+        p,
+        w,
+        model,
+        cfg(Vector3::repeat(-0.05), Vector3::new(0.05, 0.05, 0.25), 9.81),
+    )
+    .unwrap();
+    dem.run(20_000).unwrap();
+    assert_eq!(dem.stats().wall_contacts, 2);
+    let x = dem.particles.position[0];
+    assert!(
+        (x - Vector3::new(0.026, 0.0, R)).norm() < 1e-5,
+        "moved to {x:?}"
+    );
+    assert!(dem.particles.kinetic_energy() < 1e-12);
+}
