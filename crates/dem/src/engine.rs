@@ -467,11 +467,16 @@ impl KernelVisitor for Forces<'_> {
                 let m = motion(i);
                 let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
                 // The last step's histories (a particle touches a few walls
-                // at most), then the same buffer refilled: no allocation once warm.
-                let mut old = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                // at most), then the same buffer refilled: no allocation once
+                // warm, and no copy for the many particles touching no wall.
                 let n_old = wh.len().min(8);
-                old[..n_old].copy_from_slice(&wh[..n_old]);
-                let old = &old[..n_old];
+                let mut buf = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                let old: &[(u32, u32, ContactHistory)] = if n_old == 0 {
+                    &[]
+                } else {
+                    buf[..n_old].copy_from_slice(&wh[..n_old]);
+                    &buf[..n_old]
+                };
                 wh.clear();
                 let mut ts: Vec<Touch> = Vec::new();
                 let pair = PairProperties {
