@@ -56,23 +56,26 @@ impl Quantity {
         wall_s: f64,
     ) -> Self {
         let err = (value - reference).abs();
-        let (rel_error, abs_error, e) = if reference == 0.0 {
-            (None, Some(err), err)
+        if reference == 0.0 {
+            Self::build(
+                case,
+                quantity.into(),
+                reference,
+                value,
+                tolerance,
+                wall_s,
+                (None, Some(err)),
+            )
         } else {
-            let r = err / reference.abs();
-            (Some(r), None, r)
-        };
-        Self {
-            case,
-            quantity: quantity.into(),
-            reference,
-            value,
-            rel_error,
-            abs_error,
-            tolerance,
-            pass: e <= tolerance && value.is_finite(),
-            wall_s,
-            params: Map::new(),
+            Self::build(
+                case,
+                quantity.into(),
+                reference,
+                value,
+                tolerance,
+                wall_s,
+                (Some(err / reference.abs()), None),
+            )
         }
     }
 
@@ -87,15 +90,36 @@ impl Quantity {
         wall_s: f64,
     ) -> Self {
         let err = (value - reference).abs();
-        Self {
+        Self::build(
             case,
-            quantity: quantity.into(),
+            quantity.into(),
             reference,
             value,
-            rel_error: None,
-            abs_error: Some(err),
             tolerance,
-            pass: err <= tolerance && value.is_finite(),
+            wall_s,
+            (None, Some(err)),
+        )
+    }
+
+    fn build(
+        case: &'static str,
+        quantity: String,
+        reference: f64,
+        value: f64,
+        tolerance: f64,
+        wall_s: f64,
+        (rel_error, abs_error): (Option<f64>, Option<f64>),
+    ) -> Self {
+        let e = rel_error.or(abs_error).unwrap_or(f64::NAN);
+        Self {
+            case,
+            quantity,
+            reference,
+            value,
+            rel_error,
+            abs_error,
+            tolerance,
+            pass: e <= tolerance && value.is_finite(),
             wall_s,
             params: Map::new(),
         }

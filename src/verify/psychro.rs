@@ -358,14 +358,15 @@ fn lumped_run(dt: f64) -> (Vec<(f64, f64, f64)>, f64) {
     (out, alpha / alpha_ref)
 }
 
-fn lumped(_: &Options) -> Vec<Quantity> {
-    let mut out = Vec::new();
-    let ((rows, ratio), wall) = timed(|| lumped_run(0.01));
-    for ((t, exact, got), about) in rows.into_iter().zip([341.7, 323.4, 303.1]) {
-        // 0.3 K: Sutherland's air viscosity and conductivity lie 0.4 % and
-        // 0.6 % below CoolProp at 298 K, which moves alpha by about 0.5 %
-        // and T(t) by up to 0.2 K; the step itself is exact.
-        out.push(
+/// T(1, 2, 5 s) at step `dt` against the analytic exponential.
+fn lumped_at(dt: f64) -> Vec<Quantity> {
+    let ((rows, ratio), wall) = timed(|| lumped_run(dt));
+    rows.into_iter()
+        .zip([341.7, 323.4, 303.1])
+        .map(|((t, exact, got), about)| {
+            // 0.3 K: Sutherland's air viscosity and conductivity lie 0.4 % and
+            // 0.6 % below CoolProp at 298 K, which moves alpha by about 0.5 %
+            // and T(t) by up to 0.2 K; the step itself is exact.
             Quantity::absolute(
                 "lumped-heating",
                 format!("temperature_K/t{t}s"),
@@ -374,33 +375,22 @@ fn lumped(_: &Options) -> Vec<Quantity> {
                 0.3,
                 wall,
             )
-            .param("dt", 0.01)
+            .param("dt", dt)
             .param("alpha_over_alpha_coolprop", ratio)
-            .param("issue_value_about", about),
-        );
-    }
-    out
+            .param("issue_value_about", about)
+        })
+        .collect()
+}
+
+fn lumped(_: &Options) -> Vec<Quantity> {
+    lumped_at(0.01)
 }
 
 fn lumped_sweep(_: &Options) -> Vec<Quantity> {
-    let mut out = Vec::new();
-    for dt in [1.0, 0.1, 0.01, 1e-3] {
-        let ((rows, _), wall) = timed(|| lumped_run(dt));
-        for (t, exact, got) in rows {
-            out.push(
-                Quantity::absolute(
-                    "lumped-heating",
-                    format!("temperature_K/t{t}s"),
-                    exact,
-                    got,
-                    0.3,
-                    wall,
-                )
-                .param("dt", dt),
-            );
-        }
-    }
-    out
+    [1.0, 0.1, 0.01, 1e-3]
+        .into_iter()
+        .flat_map(lumped_at)
+        .collect()
 }
 
 /// The paper's particle fully wetted at 75 C in 75 C air, Y = 0.005, with

@@ -77,6 +77,7 @@ pub struct Dem {
     g_pw: f64,
     grid: CellGrid,
     pairs: Vec<(u32, u32)>,
+    pair_prop: Vec<PairProperties>,
     hist: Vec<ContactHistory>,
     pair_out: Vec<PairOut>,
     inc_start: Vec<u32>,
@@ -139,6 +140,7 @@ impl Dem {
             g_pw: pw.g_eff,
             grid,
             pairs: Vec::new(),
+            pair_prop: Vec::new(),
             hist: Vec::new(),
             pair_out: Vec::new(),
             inc_start: Vec::new(),
@@ -290,6 +292,15 @@ impl Dem {
             fill[j as usize] += 1;
         }
         self.pair_out = vec![(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); new.len()];
+        // Effective properties per pair, once per build instead of every step.
+        let (e, g) = (self.e_pp, self.g_pp);
+        self.pair_prop = new
+            .par_iter()
+            .map(|&(i, j)| {
+                let (i, j) = (i as usize, j as usize);
+                pair_props(e, g, p.radius[i], p.radius[j], p.mass[i], p.mass[j])
+            })
+            .collect();
         self.pairs = new;
         self.hist = hist;
         self.inc_start = count;
@@ -421,7 +432,7 @@ impl KernelVisitor for Forces<'_> {
         let dt = d.cfg.dt;
         let p = &d.particles;
         let (vp, wp) = (&d.v_pred, &d.w_pred);
-        let (e_pp, g_pp, e_pw, g_pw) = (d.e_pp, d.g_pp, d.e_pw, d.g_pw);
+        let (e_pw, g_pw) = (d.e_pw, d.g_pw);
         let motion = |i: usize| SphereMotion {
             position: p.position[i],
             velocity: vp[i],
@@ -429,7 +440,7 @@ impl KernelVisitor for Forces<'_> {
             radius: p.radius[i],
         };
         // Pairs.
-        let pairs = &d.pairs;
+        let (pairs, props) = (&d.pairs, &d.pair_prop);
         let contacts: usize = d
             .pair_out
             .par_iter_mut()
@@ -446,9 +457,8 @@ impl KernelVisitor for Forces<'_> {
                     *out = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
                     return 0;
                 }
-                let pair = pair_props(e_pp, g_pp, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
                 let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
-                    Some(kin) => k.evaluate(&pair, &kin, hist, dt),
+                    Some(kin) => k.evaluate(&props[n], &kin, hist, dt),
                     None => ContactForce::default(),
                 };
                 *out = (cf.force, cf.torque_a, cf.torque_b);
