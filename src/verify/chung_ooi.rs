@@ -17,10 +17,14 @@
 //!   the tangential compliance, move the result.
 //! - Tests 4-8, partial slip (below that threshold, where Mindlin's compliance
 //!   decides): NOT checked against Maw, Barber & Fawcett (1976); their theory
-//!   is not implemented here. These points are checked for time-step
-//!   convergence only (the same model at dt/16 as reference, absolute error
-//!   of the rebound velocity and spin normalised by `mu (1 + e) v_n`,
-//!   tolerance 0.01), which checks the integration, not the model.
+//!   is not implemented here. Test 4 (alumina, every angle) is checked against
+//!   LIGGGHTS 3.8, an independent implementation of the same Hertz-Mindlin
+//!   (Tsuji) model (`tests/data/liggghts_chung_ooi_test4.csv`, from
+//!   `benches/peers/liggghts_chung_ooi_test4.sh`), within 1 % of the
+//!   friction-impulse scale `mu (1 + e) v_n`; the partial-slip points of all
+//!   tests are also checked for time-step convergence (the same model at
+//!   dt/16 as reference, tolerance 0.01 of that scale), which checks the
+//!   integration, not the model.
 
 use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target, simulate_impact};
 use granflow_contact::{
@@ -319,6 +323,75 @@ fn oblique(out: &mut Vec<Quantity>, label: String, shot: Shot, e: f64, mu: f64, 
     }
 }
 
+const LIGGGHTS_TEST4: &str = include_str!("../../tests/data/liggghts_chung_ooi_test4.csv");
+
+/// Test 4 (alumina) against LIGGGHTS 3.8 (`tests/data/liggghts_chung_ooi_test4.csv`,
+/// from `benches/peers/liggghts_chung_ooi_test4.sh`): an independent
+/// implementation of the same Hertz-Mindlin (Tsuji) model, run with the same
+/// start (1e-7 m above the plane) and step (1e-8 s). This covers the
+/// partial-slip angles, where the tangential compliance decides.
+fn liggghts_test4(out: &mut Vec<Quantity>) {
+    let (h, rows) = super::csv(LIGGGHTS_TEST4);
+    let col = |n: &str| h.iter().position(|c| c == n).expect("column");
+    let (e, mu, v, r) = (0.98, 0.092, 3.9, 2.5e-3);
+    let m = model(e, mu);
+    for row in &rows {
+        let th: f64 = row[col("theta_deg")];
+        let t = th.to_radians();
+        let mut s = on_plane(r, (380e9, 0.23, 4000.0), 1.0);
+        s.va = Vector3::new(v * t.sin(), 0.0, -v * t.cos());
+        let vn = v * t.cos();
+        let dt = 1e-8;
+        // LIGGGHTS starts 1e-7 m away: contact begins that far into the run.
+        let phase = (1e-7 / (vn * dt)).fract();
+        let (o, wall) = timed(|| {
+            simulate_impact(
+                &m,
+                &ImpactSetup {
+                    a: s.a,
+                    b: s.b,
+                    velocity_a: s.va,
+                    omega_a: s.wa,
+                    velocity_b: s.vb,
+                    omega_b: s.wb,
+                    dt,
+                    phase,
+                    scheme: Scheme::Predicted,
+                },
+            )
+            .expect("valid impact")
+        });
+        let scale = mu * (1.0 + e) * vn;
+        let regime = if th > (3.5 * mu * (1.0 + e)).atan().to_degrees() {
+            "gross_sliding"
+        } else {
+            "partial_slip"
+        };
+        // 1 % of the friction-impulse scale: the two codes differ in how the
+        // Coulomb reset treats the damping part, in the normal damping
+        // mapping (granflow never attracts) and in the contact's start within
+        // a step.
+        for (name, got, want) in [
+            ("vx", o.velocity_a.x, row[col("vx_after")]),
+            ("r_wy", o.omega_a.y * r, row[col("omega_y_after")] * r),
+        ] {
+            out.push(
+                Quantity::absolute(
+                    NAME,
+                    format!("test4/al_oxide/theta{th}/vs_liggghts/{regime}/{name}"),
+                    0.0,
+                    (got - want).abs() / scale,
+                    1e-2,
+                    wall,
+                )
+                .param("granflow", got / scale)
+                .param("liggghts", want / scale)
+                .param("reference_kind", "LIGGGHTS 3.8, same model and step"),
+            );
+        }
+    }
+}
+
 fn grid(opts: &Options, full: &[f64], quick: &[f64]) -> Vec<f64> {
     if opts.quick {
         quick.to_vec()
@@ -357,6 +430,7 @@ fn run(opts: &Options) -> Vec<Quantity> {
             );
         }
     }
+    liggghts_test4(&mut out);
     // Test 5: v_n = 5 m/s, v_t = 0.1..21 m/s, e = 1, mu = 0.3 (R = 10 mm; the
     // test is scale-free in its normalised quantities).
     let vts = grid(
