@@ -392,6 +392,94 @@ fn liggghts_test4(out: &mut Vec<Quantity>) {
     }
 }
 
+const LIGGGHTS_PLANE: &str = include_str!("../../tests/data/liggghts_chung_ooi_plane.csv");
+
+/// Test 5 (sliding, e = 1) on a rigid plane against LIGGGHTS 3.8
+/// (`tests/data/liggghts_chung_ooi_plane.csv`, from
+/// `benches/peers/liggghts_chung_ooi_plane.sh`), same start and step.
+///
+/// The table also holds test 6 (spinning, e = 0.5), which is not compared:
+/// LIGGGHTS lets the normal force turn attractive and caps friction with
+/// `mu |F_n|`, so it keeps rubbing while the contact pulls, and its
+/// tangential impulse comes out 17 % above `mu` times the normal impulse
+/// (granflow, which never attracts, meets the rigid-body limit to 1e-5):
+/// the two models differ there, by design.
+fn liggghts_plane(out: &mut Vec<Quantity>) {
+    let (h, rows) = super::csv(LIGGGHTS_PLANE);
+    let col = |n: &str| h.iter().position(|c| c == n).expect("column");
+    let text: Vec<&str> = LIGGGHTS_PLANE
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .collect();
+    for (row, line) in rows.iter().zip(text) {
+        let label = line.split(',').nth(1).unwrap_or("");
+        let test = row[col("test")] as u32;
+        if test != 5 {
+            continue;
+        }
+        let knob = row[col("knob")];
+        let dt = row[col("dt")];
+        let mat = if label == "steel" {
+            (208e9, 0.30, 7850.0)
+        } else {
+            (1e9, 0.40, 1400.0)
+        };
+        let (r, e, mu, vx, vn, wy) = (0.01, 1.0, 0.3, knob, 5.0, 0.0);
+        let mut s = on_plane(r, mat, vn);
+        s.va.x = vx;
+        s.wa = Vector3::new(0.0, wy, 0.0);
+        let m = model(e, mu);
+        let phase = (1e-7 / (vn * dt)).fract();
+        let (o, wall) = timed(|| {
+            simulate_impact(
+                &m,
+                &ImpactSetup {
+                    a: s.a,
+                    b: s.b,
+                    velocity_a: s.va,
+                    omega_a: s.wa,
+                    velocity_b: s.vb,
+                    omega_b: s.wb,
+                    dt,
+                    phase,
+                    scheme: Scheme::Predicted,
+                },
+            )
+            .expect("valid impact")
+        });
+        let scale = mu * (1.0 + e) * vn;
+        let regime = if s.rigid_sliding(e, mu).is_some() {
+            "gross_sliding"
+        } else {
+            "partial_slip"
+        };
+        // 1 % of the friction-impulse scale for steel, as for test 4; 3 % for
+        // polyethylene, whose overlap reaches 2.7 % of its radius: LIGGGHTS
+        // takes the lever arm of the friction torque as R - delta, granflow
+        // (and Chung & Ooi's rigid-body limits) as R.
+        let tol = if label == "steel" { 1e-2 } else { 3e-2 };
+        for (name, got, want) in [
+            ("vx", o.velocity_a.x, row[col("vx_after")]),
+            ("r_wy", o.omega_a.y * r, row[col("omega_y_after")] * r),
+        ] {
+            out.push(
+                Quantity::absolute(
+                    NAME,
+                    format!("test{test}/{label}/knob{knob}/vs_liggghts/{regime}/{name}"),
+                    0.0,
+                    (got - want).abs() / scale,
+                    tol,
+                    wall,
+                )
+                .param("granflow", got / scale)
+                .param("liggghts", want / scale)
+                .param("reference_kind", "LIGGGHTS 3.8, same model and step"),
+            );
+        }
+    }
+}
+
 fn grid(opts: &Options, full: &[f64], quick: &[f64]) -> Vec<f64> {
     if opts.quick {
         quick.to_vec()
@@ -431,6 +519,7 @@ fn run(opts: &Options) -> Vec<Quantity> {
         }
     }
     liggghts_test4(&mut out);
+    liggghts_plane(&mut out);
     // Test 5: v_n = 5 m/s, v_t = 0.1..21 m/s, e = 1, mu = 0.3 (R = 10 mm; the
     // test is scale-free in its normalised quantities).
     let vts = grid(
