@@ -83,6 +83,11 @@ impl Shot {
         hz.duration / n
     }
     fn run(&self, model: &ContactModel, dt: f64) -> ImpactOutcome {
+        self.run_at(model, dt, 0.5)
+    }
+
+    /// As [`Shot::run`] with contact beginning `phase` into the first step.
+    fn run_at(&self, model: &ContactModel, dt: f64, phase: f64) -> ImpactOutcome {
         simulate_impact(
             model,
             &ImpactSetup {
@@ -93,7 +98,7 @@ impl Shot {
                 velocity_b: self.vb,
                 omega_b: self.wb,
                 dt,
-                phase: 0.5,
+                phase,
                 scheme: Scheme::Predicted,
             },
         )
@@ -323,6 +328,48 @@ fn oblique(out: &mut Vec<Quantity>, label: String, shot: Shot, e: f64, mu: f64, 
     }
 }
 
+/// Rebound velocity and spin of `o` against LIGGGHTS's, normalised by the
+/// friction-impulse scale `mu (1 + e) v_n`.
+#[allow(clippy::too_many_arguments)]
+fn push_vs_liggghts(
+    out: &mut Vec<Quantity>,
+    label: String,
+    o: &ImpactOutcome,
+    r: f64,
+    scale: f64,
+    want: (f64, f64),
+    tol: f64,
+    wall: f64,
+) {
+    for (name, got, want) in [
+        ("vx", o.velocity_a.x, want.0),
+        ("r_wy", o.omega_a.y * r, want.1 * r),
+    ] {
+        out.push(
+            Quantity::absolute(
+                NAME,
+                format!("{label}/{name}"),
+                0.0,
+                (got - want).abs() / scale,
+                tol,
+                wall,
+            )
+            .param("granflow", got / scale)
+            .param("liggghts", want / scale)
+            .param("reference_kind", "LIGGGHTS 3.8, same model and step"),
+        );
+    }
+}
+
+/// The regime name of a shot.
+fn regime(s: &Shot, e: f64, mu: f64) -> &'static str {
+    if s.rigid_sliding(e, mu).is_some() {
+        "gross_sliding"
+    } else {
+        "partial_slip"
+    }
+}
+
 const LIGGGHTS_TEST4: &str = include_str!("../../tests/data/liggghts_chung_ooi_test4.csv");
 
 /// Test 4 (alumina) against LIGGGHTS 3.8 (`tests/data/liggghts_chung_ooi_test4.csv`,
@@ -344,51 +391,14 @@ fn liggghts_test4(out: &mut Vec<Quantity>) {
         let dt = 1e-8;
         // LIGGGHTS starts 1e-7 m away: contact begins that far into the run.
         let phase = (1e-7 / (vn * dt)).fract();
-        let (o, wall) = timed(|| {
-            simulate_impact(
-                &m,
-                &ImpactSetup {
-                    a: s.a,
-                    b: s.b,
-                    velocity_a: s.va,
-                    omega_a: s.wa,
-                    velocity_b: s.vb,
-                    omega_b: s.wb,
-                    dt,
-                    phase,
-                    scheme: Scheme::Predicted,
-                },
-            )
-            .expect("valid impact")
-        });
-        let scale = mu * (1.0 + e) * vn;
-        let regime = if th > (3.5 * mu * (1.0 + e)).atan().to_degrees() {
-            "gross_sliding"
-        } else {
-            "partial_slip"
-        };
+        let (o, wall) = timed(|| s.run_at(&m, dt, phase));
         // 1 % of the friction-impulse scale: the two codes differ in how the
         // Coulomb reset treats the damping part, in the normal damping
         // mapping (granflow never attracts) and in the contact's start within
         // a step.
-        for (name, got, want) in [
-            ("vx", o.velocity_a.x, row[col("vx_after")]),
-            ("r_wy", o.omega_a.y * r, row[col("omega_y_after")] * r),
-        ] {
-            out.push(
-                Quantity::absolute(
-                    NAME,
-                    format!("test4/al_oxide/theta{th}/vs_liggghts/{regime}/{name}"),
-                    0.0,
-                    (got - want).abs() / scale,
-                    1e-2,
-                    wall,
-                )
-                .param("granflow", got / scale)
-                .param("liggghts", want / scale)
-                .param("reference_kind", "LIGGGHTS 3.8, same model and step"),
-            );
-        }
+        let label = format!("test4/al_oxide/theta{th}/vs_liggghts/{}", regime(&s, e, mu));
+        let want = (row[col("vx_after")], row[col("omega_y_after")]);
+        push_vs_liggghts(out, label, &o, r, mu * (1.0 + e) * vn, want, 1e-2, wall);
     }
 }
 
@@ -431,52 +441,18 @@ fn liggghts_plane(out: &mut Vec<Quantity>) {
         s.wa = Vector3::new(0.0, wy, 0.0);
         let m = model(e, mu);
         let phase = (1e-7 / (vn * dt)).fract();
-        let (o, wall) = timed(|| {
-            simulate_impact(
-                &m,
-                &ImpactSetup {
-                    a: s.a,
-                    b: s.b,
-                    velocity_a: s.va,
-                    omega_a: s.wa,
-                    velocity_b: s.vb,
-                    omega_b: s.wb,
-                    dt,
-                    phase,
-                    scheme: Scheme::Predicted,
-                },
-            )
-            .expect("valid impact")
-        });
-        let scale = mu * (1.0 + e) * vn;
-        let regime = if s.rigid_sliding(e, mu).is_some() {
-            "gross_sliding"
-        } else {
-            "partial_slip"
-        };
+        let (o, wall) = timed(|| s.run_at(&m, dt, phase));
         // 1 % of the friction-impulse scale for steel, as for test 4; 3 % for
         // polyethylene, whose overlap reaches 2.7 % of its radius: LIGGGHTS
         // takes the lever arm of the friction torque as R - delta, granflow
         // (and Chung & Ooi's rigid-body limits) as R.
         let tol = if label == "steel" { 1e-2 } else { 3e-2 };
-        for (name, got, want) in [
-            ("vx", o.velocity_a.x, row[col("vx_after")]),
-            ("r_wy", o.omega_a.y * r, row[col("omega_y_after")] * r),
-        ] {
-            out.push(
-                Quantity::absolute(
-                    NAME,
-                    format!("test{test}/{label}/knob{knob}/vs_liggghts/{regime}/{name}"),
-                    0.0,
-                    (got - want).abs() / scale,
-                    tol,
-                    wall,
-                )
-                .param("granflow", got / scale)
-                .param("liggghts", want / scale)
-                .param("reference_kind", "LIGGGHTS 3.8, same model and step"),
-            );
-        }
+        let name = format!(
+            "test{test}/{label}/knob{knob}/vs_liggghts/{}",
+            regime(&s, e, mu)
+        );
+        let want = (row[col("vx_after")], row[col("omega_y_after")]);
+        push_vs_liggghts(out, name, &o, r, mu * (1.0 + e) * vn, want, tol, wall);
     }
 }
 
