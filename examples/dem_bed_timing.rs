@@ -8,7 +8,7 @@
 
 use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
 use granflow_dem::fill::lattice_fill;
-use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
 use nalgebra::Vector3;
 
@@ -47,6 +47,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         hi: Vector3::new(0.08, 0.08, 0.25),
         material: Material::from_shear_modulus(1e8, 0.25)?,
         wall: WallMaterial::Rigid,
+        leaving: Leaving::Error,
+        sort_every: 20,
     };
     let mut dem = Dem::new(
         p,

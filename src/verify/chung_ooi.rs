@@ -26,10 +26,11 @@
 //!   dt/16 as reference, tolerance 0.01 of that scale), which checks the
 //!   integration, not the model.
 
-use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target, simulate_impact};
+use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target};
 use granflow_contact::{
     ContactModel, ContactSpec, Material, PairProperties, Sphere, WallMaterial, hertz_impact,
 };
+use granflow_dem::impact::engine_impact;
 use nalgebra::Vector3;
 
 use super::{Case, Options, Quantity, timed};
@@ -88,7 +89,7 @@ impl Shot {
 
     /// As [`Shot::run`] with contact beginning `phase` into the first step.
     fn run_at(&self, model: &ContactModel, dt: f64, phase: f64) -> ImpactOutcome {
-        simulate_impact(
+        engine_impact(
             model,
             &ImpactSetup {
                 a: self.a,

@@ -6,15 +6,18 @@
 //! - `energy-conservation`: 1,000 particles with random velocities in a box
 //!   of planes, e = 1, mu = 0, no gravity: the drift of kinetic plus Hertz
 //!   elastic energy (`--sweep`: its order in dt).
+//! - `restitution-in-bed`: a particle dropped onto one resting on a plate,
+//!   against LIGGGHTS 3.8 on the same scene (the pair's e is not the pair
+//!   test's there: the plate contact acts during the pair contact);
 //! - `two-thread-determinism`: a poured bed with friction and damping on 1
 //!   and 2 threads: positions compared bit for bit.
 
 use granflow_contact::{
-    ContactModel, ContactSpec, Material, PairProperties, Sphere, TangentialModel, WallMaterial,
-    hertz_impact,
+    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, Material, PairProperties, Sphere,
+    TangentialModel, WallMaterial, hertz_impact,
 };
 use granflow_dem::fill::{Rng, random_fill};
-use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{End, Frame, Primitive, Side, Touch, Wall, WallSet};
 use nalgebra::Vector3;
 
@@ -41,6 +44,12 @@ pub fn cases() -> Vec<Case> {
             sweep: None,
         },
         Case {
+            name: "restitution-in-bed",
+            description: "a particle dropped onto one resting on a plate: pair restitution and rebound against LIGGGHTS 3.8 on the same scene, and what the plate contact does to the pair's e",
+            run: in_bed,
+            sweep: None,
+        },
+        Case {
             name: "two-thread-determinism",
             description: "a bed with friction and damping on 1 and 2 threads: positions bit for bit",
             run: determinism,
@@ -62,6 +71,8 @@ fn config(dt: f64, lo: Vector3<f64>, hi: Vector3<f64>, gravity: f64) -> DemConfi
         hi,
         material: material(),
         wall: WallMaterial::Rigid,
+        leaving: Leaving::Error,
+        sort_every: 20,
     }
 }
 
@@ -497,4 +508,143 @@ fn settled(opts: &Options) -> Vec<Quantity> {
         .param("potential_scale_J", potential)
         .param("steps", steps),
     ]
+}
+
+/// What the three-body drop measured.
+#[derive(Debug, Clone, Copy)]
+pub struct DropOutcome {
+    /// Relative normal velocity of the pair when its contact ends over the
+    /// one when it began (the pair test's e).
+    pub pair_restitution: f64,
+    /// Upward velocity of the dropped particle after its last contact, over
+    /// its impact speed.
+    pub rebound: f64,
+    /// Velocity of the resting particle when the pair contact ends, over the
+    /// impact speed (positive up).
+    pub lower_velocity: f64,
+}
+
+/// A particle of the paper falling at `v` (m/s) onto one resting on a rigid
+/// plate (gravity on, the resting particle at its static overlap), through
+/// the engine at dt 2e-6 s. The pair contact begins `phase` of a step in.
+pub fn three_body_drop(v: f64, phase: f64, spec: ContactSpec, wall: WallMaterial) -> DropOutcome {
+    let r: f64 = 1.5e-3;
+    let dt = 2e-6;
+    let m = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) * 1500.0;
+    let sphere = Sphere::new(r, 1500.0, material()).expect("valid");
+    let e_pw = PairProperties::particle_wall(&sphere, &wall).e_eff;
+    // Static overlap: m g = 4/3 E* sqrt(R) delta^(3/2).
+    let delta = (m * 9.81 / (4.0 / 3.0 * e_pw * r.sqrt())).powf(2.0 / 3.0);
+    let mut walls = WallSet::new();
+    walls.push(
+        Wall::primitive(Primitive::Plane {
+            point: Vector3::zeros(),
+            normal: Vector3::z(),
+        })
+        .expect("valid"),
+    );
+    let mut p = Particles::new();
+    let z_low = r - delta;
+    p.push(Vector3::new(0.0, 0.0, z_low), r, 1500.0)
+        .expect("valid");
+    let gap = v * dt * phase;
+    p.push(Vector3::new(0.0, 0.0, z_low + 2.0 * r + gap), r, 1500.0)
+        .expect("valid");
+    p.velocity[1] = Vector3::new(0.0, 0.0, -v);
+    let model = ContactModel::new(spec).expect("valid");
+    let cfg = DemConfig {
+        wall,
+        ..config(dt, Vector3::repeat(-0.02), Vector3::repeat(0.02), 9.81)
+    };
+    let mut dem = Dem::new(p, walls, model, cfg).expect("valid");
+    let (mut v_in, mut out, mut was) = (f64::NAN, None, false);
+    for _ in 0..400 {
+        let before = dem.particles.velocity[1].z - dem.particles.velocity[0].z;
+        dem.step().expect("in bounds");
+        let x = &dem.particles.position;
+        let g = (x[1] - x[0]).norm() - 2.0 * r;
+        let vel = &dem.particles.velocity;
+        if !was && g < 0.0 {
+            v_in = -before;
+            was = true;
+        } else if was && g >= 0.0 && out.is_none() {
+            out = Some(((vel[1].z - vel[0].z) / v_in, vel[0].z / v));
+        }
+    }
+    let (pair_restitution, lower_velocity) = out.expect("the pair separates in 400 steps");
+    DropOutcome {
+        pair_restitution,
+        rebound: dem.particles.velocity[1].z / v,
+        lower_velocity,
+    }
+}
+
+const LIGGGHTS_THREE_BODY: &str = include_str!("../../tests/data/liggghts_three_body.csv");
+
+/// `restitution-in-bed`: the three-body drop against LIGGGHTS 3.8
+/// (`tests/data/liggghts_three_body.csv`, from
+/// `benches/peers/liggghts_three_body.sh`: same particles, plate of the same
+/// material, same start and step).
+///
+/// The issue expected the pair's e of the pair test. It is not, in either
+/// engine: the resting particle is pressed into the plate during the pair
+/// contact (the plate contact is as stiff and as fast), and the plate pushes
+/// back before the pair separates, so the relative velocity at separation is
+/// about 0.49 of the approach, not 0.8. The dropped particle then takes a
+/// second, gentle hit from below and leaves at about 0.74 of its impact
+/// speed. What the case checks is that the engine gets this three-body
+/// dynamics right: granflow in LIGGGHTS's configuration (Tsuji mapping,
+/// pointwise damping) against LIGGGHTS, and granflow's default reported
+/// beside it.
+fn in_bed(opts: &Options) -> Vec<Quantity> {
+    const C: &str = "restitution-in-bed";
+    let (h, rows) = super::csv(LIGGGHTS_THREE_BODY);
+    let col = |n: &str| h.iter().position(|c| c == n).expect("column");
+    let base = ContactSpec::hertz_mindlin(0.8, 0.1);
+    let like = ContactSpec {
+        mapping: DampingMapping::Tsuji,
+        damping_quadrature: DampingQuadrature::Pointwise,
+        ..base
+    };
+    let plate = WallMaterial::Elastic(material());
+    let mut out = Vec::new();
+    for row in &rows {
+        let (v, phase) = (row[col("v")], row[col("phase")]);
+        if opts.quick && phase != 0.0 {
+            continue;
+        }
+        let (o, wall) = timed(|| three_body_drop(v, phase, like, plate));
+        let d = three_body_drop(v, phase, base, plate);
+        // 2 %: LIGGGHTS lets the normal force attract at the end of each of
+        // the contacts (pair, plate, second hit) and granflow never does; the
+        // pair test puts that difference at +1.0 % of e per contact (0.8081 vs
+        // 0.8), and here measured 0.6-1.4 %.
+        out.push(
+            Quantity::new(
+                C,
+                format!("pair_restitution/v{v}/phase{phase}/vs_liggghts"),
+                row[col("liggghts_pair_e")],
+                o.pair_restitution,
+                2e-2,
+                wall,
+            )
+            .param("pair_test_e", 0.8)
+            .param("granflow_default", d.pair_restitution)
+            .param("lower_particle_velocity_over_v", o.lower_velocity),
+        );
+        // 1 %: the rebound after the second hit is an energy ratio the clamp
+        // changes less (measured 0.1-0.3 %).
+        out.push(
+            Quantity::new(
+                C,
+                format!("rebound_after_400_steps/v{v}/phase{phase}/vs_liggghts"),
+                row[col("liggghts_rebound")],
+                o.rebound,
+                1e-2,
+                wall,
+            )
+            .param("granflow_default", d.rebound),
+        );
+    }
+    out
 }

@@ -13,11 +13,12 @@
 //!   tolerance 0.5 % (at dt = 2e-6 strongly damped contacts, e < 0.5, have a
 //!   time-step error above 0.5 %: see the sweep).
 
-use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target, simulate_impact};
+use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target};
 use granflow_contact::{
     ContactModel, ContactSpec, DampingMapping, Material, NormalShape, PairProperties, Sphere,
     WallMaterial, achieved_restitution, damping_coefficient, hertz_impact, rayleigh_time_step,
 };
+use granflow_dem::impact::engine_impact;
 use nalgebra::Vector3;
 
 use super::{Case, Options, Quantity, timed};
@@ -55,7 +56,7 @@ fn pair_of(target: &Target) -> PairProperties {
 }
 
 fn impact(model: &ContactModel, target: Target, v: f64, dt: f64, phase: f64) -> ImpactOutcome {
-    simulate_impact(
+    engine_impact(
         model,
         &ImpactSetup {
             a: paper_particle(),

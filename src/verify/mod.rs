@@ -7,6 +7,7 @@
 
 mod chung_ooi;
 mod dem;
+pub use dem::{DropOutcome, three_body_drop};
 mod drag;
 mod hertz;
 mod psychro;

@@ -87,6 +87,26 @@ pub struct ContactHistory {
     pub rolling: Vector3<f64>,
 }
 
+impl ContactHistory {
+    /// The same contact seen with a and b exchanged: the tangential
+    /// displacement (of a relative to b) and the rolling torque (on a) both
+    /// change sign.
+    ///
+    /// ```
+    /// # use granflow_contact::ContactHistory;
+    /// # use nalgebra::Vector3;
+    /// let h = ContactHistory { tangential: Vector3::x(), rolling: Vector3::y() };
+    /// assert_eq!(h.swapped().swapped(), h);
+    /// assert_eq!(h.swapped().tangential, -Vector3::x());
+    /// ```
+    pub fn swapped(&self) -> Self {
+        Self {
+            tangential: -self.tangential,
+            rolling: -self.rolling,
+        }
+    }
+}
+
 /// Forces and torques of one contact.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactForce {

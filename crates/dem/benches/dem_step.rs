@@ -6,7 +6,7 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
 use granflow_dem::fill::lattice_fill;
-use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
 use nalgebra::Vector3;
 
@@ -44,6 +44,8 @@ fn bench(c: &mut Criterion) {
             hi: Vector3::new(l + 0.01, l + 0.01, 0.25),
             material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
             wall: WallMaterial::Rigid,
+            leaving: Leaving::Error,
+            sort_every: 20,
         };
         let mut dem = Dem::new(p, walls, model, cfg).unwrap();
         dem.run(100).unwrap();

@@ -26,6 +26,16 @@ use crate::error::{DemError, positive};
 use crate::grid::CellGrid;
 use crate::particles::Particles;
 
+/// What the engine does with a particle that leaves the domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Leaving {
+    /// Stop with [`DemError::OutOfBounds`] (the step is not completed).
+    #[default]
+    Error,
+    /// Remove it, count it in [`Stats::removed`] and go on (an outlet).
+    Remove,
+}
+
 /// Settings of a DEM run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DemConfig {
@@ -43,6 +53,29 @@ pub struct DemConfig {
     pub material: Material,
     /// The walls' material.
     pub wall: WallMaterial,
+    /// What happens to a particle leaving `[lo, hi]`.
+    pub leaving: Leaving,
+    /// Re-sort the particles in memory by grid cell every this many pair-list
+    /// rebuilds, for cache locality (0: never).
+    pub sort_every: u32,
+}
+
+impl DemConfig {
+    /// A configuration with no gravity, rigid walls, an error for a particle
+    /// leaving the domain and a memory re-sort every 20 rebuilds.
+    pub fn new(dt: f64, skin: f64, lo: Vector3<f64>, hi: Vector3<f64>, material: Material) -> Self {
+        Self {
+            dt,
+            skin,
+            gravity: Vector3::zeros(),
+            lo,
+            hi,
+            material,
+            wall: WallMaterial::Rigid,
+            leaving: Leaving::Error,
+            sort_every: 20,
+        }
+    }
 }
 
 /// Counters of a run.
@@ -58,6 +91,10 @@ pub struct Stats {
     pub contacts: usize,
     /// Particle-wall contacts in the last step.
     pub wall_contacts: usize,
+    /// Particles removed on leaving the domain ([`Leaving::Remove`]).
+    pub removed: u64,
+    /// Memory re-sorts by cell.
+    pub sorts: u64,
 }
 
 type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
@@ -155,6 +192,17 @@ impl Dem {
         };
         dem.check_bounds()?;
         dem.rebuild();
+        // Velocity Verlet starts from the forces at t = 0 (gravity, and
+        // contacts already touching or about to within half a step).
+        dem.particles
+            .force
+            .iter_mut()
+            .for_each(|f| *f = Vector3::zeros());
+        dem.particles
+            .torque
+            .iter_mut()
+            .for_each(|t| *t = Vector3::zeros());
+        dem.evaluate_forces();
         Ok(dem)
     }
 
@@ -260,6 +308,103 @@ impl Dem {
         Ok(())
     }
 
+    fn inside(&self, x: &Vector3<f64>) -> bool {
+        (0..3).all(|k| x[k] >= self.cfg.lo[k] && x[k] <= self.cfg.hi[k])
+    }
+
+    /// Remove the particles outside the domain (their contacts' histories go
+    /// with them); the rest keep their order.
+    fn remove_outside(&mut self) {
+        if self.particles.position.par_iter().all(|x| self.inside(x)) {
+            return;
+        }
+        let keep: Vec<usize> = (0..self.particles.len())
+            .filter(|&i| self.inside(&self.particles.position[i]))
+            .collect();
+        self.stats.removed += (self.particles.len() - keep.len()) as u64;
+        self.reorder_unchecked(&keep);
+    }
+
+    /// Re-sort the particles in memory by grid cell (x fastest, then y, z;
+    /// ties in the present order), so that neighbours sit close in memory.
+    fn sort_by_cell(&mut self) {
+        let cells: Vec<usize> = self
+            .particles
+            .position
+            .par_iter()
+            .map(|x| self.grid.cell_of(x))
+            .collect();
+        let mut order: Vec<usize> = (0..cells.len()).collect();
+        order.sort_by_key(|&i| cells[i]);
+        self.stats.sorts += 1;
+        self.reorder_unchecked(&order);
+    }
+
+    /// Keep the particles `order` names, in that order (`order[new] = old`):
+    /// a permutation, or a subset to delete the others. Every array, extra
+    /// column and contact history follows its particle; the pair list is
+    /// rebuilt. Indices out of range or repeated are an error.
+    pub fn reorder(&mut self, order: &[usize]) -> Result<(), DemError> {
+        let n = self.particles.len();
+        let mut seen = vec![false; n];
+        for &o in order {
+            if o >= n || seen[o] {
+                return Err(DemError::InvalidParameter {
+                    name: "order",
+                    value: o as f64,
+                    expected: if o >= n {
+                        "particle indices below the particle count"
+                    } else {
+                        "each index once"
+                    },
+                });
+            }
+            seen[o] = true;
+        }
+        self.reorder_unchecked(order);
+        Ok(())
+    }
+
+    fn reorder_unchecked(&mut self, order: &[usize]) {
+        let n_old = self.particles.len();
+        let mut new_of = vec![u32::MAX; n_old];
+        for (new, &old) in order.iter().enumerate() {
+            new_of[old] = new as u32;
+        }
+        self.particles.gather(order);
+        self.wall_hist = order
+            .iter()
+            .map(|&o| std::mem::take(&mut self.wall_hist[o]))
+            .collect();
+        let n = order.len();
+        self.v_pred.resize(n, Vector3::zeros());
+        self.w_pred.resize(n, Vector3::zeros());
+        self.wall_out
+            .resize(n, (Vector3::zeros(), Vector3::zeros()));
+        // Pairs renamed; a pair whose particles swap order keeps its history
+        // as seen from the new first particle (the tangential spring of `a`
+        // on `b` is minus that of `b` on `a`, the rolling one too).
+        let mut carried: Vec<((u32, u32), ContactHistory)> = self
+            .pairs
+            .iter()
+            .zip(&self.hist)
+            .filter_map(|(&(i, j), h)| {
+                let (a, b) = (new_of[i as usize], new_of[j as usize]);
+                if a == u32::MAX || b == u32::MAX {
+                    None
+                } else if a < b {
+                    Some(((a, b), *h))
+                } else {
+                    Some(((b, a), h.swapped()))
+                }
+            })
+            .collect();
+        carried.sort_unstable_by_key(|c| c.0);
+        self.pairs = carried.iter().map(|c| c.0).collect();
+        self.hist = carried.into_iter().map(|c| c.1).collect();
+        self.rebuild();
+    }
+
     fn rebuild(&mut self) {
         let p = &self.particles;
         let new = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
@@ -310,6 +455,25 @@ impl Dem {
         self.stats.pairs = self.pairs.len();
     }
 
+    /// Forces and torques at the present positions, seen with the
+    /// velocities predicted to the full step from the last force.
+    fn evaluate_forces(&mut self) {
+        let h = 0.5 * self.cfg.dt;
+        {
+            let p = &self.particles;
+            self.v_pred
+                .par_iter_mut()
+                .zip(self.w_pred.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (vp, wp))| {
+                    *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
+                    *wp = p.omega[i] + p.torque[i] * (h / p.inertia[i]);
+                });
+        }
+        let model = self.model;
+        model.dispatch(Forces { dem: self });
+    }
+
     /// Advance one step.
     pub fn step(&mut self) -> Result<(), DemError> {
         let dt = self.cfg.dt;
@@ -328,6 +492,9 @@ impl Dem {
                     *x += *v * dt;
                 });
         }
+        if self.cfg.leaving == Leaving::Remove {
+            self.remove_outside();
+        }
         self.check_bounds()?;
         let half_skin = 0.5 * self.cfg.skin;
         let moved = self
@@ -337,22 +504,14 @@ impl Dem {
             .zip(self.x_build.par_iter())
             .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin);
         if moved || self.pairs.is_empty() && self.stats.steps == 0 {
-            self.rebuild();
+            let every = u64::from(self.cfg.sort_every);
+            if every > 0 && self.stats.rebuilds.is_multiple_of(every) {
+                self.sort_by_cell();
+            } else {
+                self.rebuild();
+            }
         }
-        // Velocities predicted to the full step for the velocity-dependent forces.
-        {
-            let p = &self.particles;
-            self.v_pred
-                .par_iter_mut()
-                .zip(self.w_pred.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (vp, wp))| {
-                    *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
-                    *wp = p.omega[i] + p.torque[i] * (h / p.inertia[i]);
-                });
-        }
-        let model = self.model;
-        model.dispatch(Forces { dem: self });
+        self.evaluate_forces();
         {
             let p = &mut self.particles;
             let (v, w) = (&mut p.velocity, &mut p.omega);
@@ -479,12 +638,16 @@ impl KernelVisitor for Forces<'_> {
                 // The last step's histories (a particle touches a few walls
                 // at most), then the same buffer refilled: no allocation once
                 // warm, and no copy for the many particles touching no wall.
+                // (The buffer is only initialised when there is history: a
+                // 448-byte fill per particle and step cost 14 % of a step.)
                 let n_old = wh.len().min(8);
-                let mut buf = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                let buf;
                 let old: &[(u32, u32, ContactHistory)] = if n_old == 0 {
                     &[]
                 } else {
-                    buf[..n_old].copy_from_slice(&wh[..n_old]);
+                    let mut b = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                    b[..n_old].copy_from_slice(&wh[..n_old]);
+                    buf = b;
                     &buf[..n_old]
                 };
                 wh.clear();
@@ -498,14 +661,15 @@ impl KernelVisitor for Forces<'_> {
                     radius_b: 0.0,
                     i_roll: 1.4 * p.mass[i] * r * r,
                 };
+                let mut touching = 0;
                 for (wi, wall) in walls.walls().iter().enumerate() {
                     ts.clear();
-                    wall.touches(&p.position[i], r, &mut ts);
+                    // As for pairs: within the look-ahead of the onset
+                    // impulse (the damping of the half step before first
+                    // overlap), not only when overlapping.
+                    wall.touches(&p.position[i], r + 25.0 * dt, &mut ts);
                     for touch in &ts {
                         let overlap = r - touch.distance;
-                        if overlap <= 0.0 {
-                            continue;
-                        }
                         let mut hist = old
                             .iter()
                             .find(|(w, fe, _)| *w == wi as u32 && *fe == touch.feature)
@@ -520,11 +684,14 @@ impl KernelVisitor for Forces<'_> {
                         let cf = k.evaluate(&pair, &kin, &mut hist, dt);
                         f += cf.force;
                         t += cf.torque_a;
-                        wh.push((wi as u32, touch.feature, hist));
+                        touching += usize::from(cf.normal_force > 0.0);
+                        if overlap > 0.0 {
+                            wh.push((wi as u32, touch.feature, hist));
+                        }
                     }
                 }
                 *out = (f, t);
-                wh.len()
+                touching
             })
             .sum();
         // Accumulate in a fixed order.

@@ -44,6 +44,13 @@ impl CellGrid {
         })
     }
 
+    /// The linear index of the cell holding `p` (x fastest), clamped to
+    /// the grid.
+    #[inline]
+    pub fn cell_of(&self, p: &Vector3<f64>) -> usize {
+        self.index(self.coords(p))
+    }
+
     #[inline]
     fn index(&self, c: [usize; 3]) -> usize {
         (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]

@@ -10,18 +10,20 @@
 //!   particle has moved half the skin; contact history kept per pair and
 //!   per (wall, feature) across rebuilds; forces computed in parallel and
 //!   summed in a fixed order, so results are bit-identical for any thread
-//!   count;
-//! - [`fill`]: seeded random and lattice filling.
-//!
-//! Not yet: memory re-sorting of particles by cell, removal of particles
-//! leaving the domain (an error now).
+//!   count; particles re-sorted in memory by cell every few rebuilds
+//!   (histories follow them), and removed with a count on leaving the
+//!   domain if [`Leaving::Remove`] is chosen (an error otherwise);
+//! - [`fill`]: seeded random and lattice filling;
+//! - [`impact`]: one `granflow-contact` impact set-up run through the
+//!   engine, for the contact-law verification.
 
 pub mod engine;
 pub mod error;
 pub mod fill;
 pub mod grid;
+pub mod impact;
 pub mod particles;
 
-pub use engine::{Dem, DemConfig, Stats};
+pub use engine::{Dem, DemConfig, Leaving, Stats};
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

@@ -33,6 +33,10 @@ pub struct Particles {
     pub mass: Vec<f64>,
     /// Moments of inertia, 2/5 m R^2 (kg m2).
     pub inertia: Vec<f64>,
+    /// A particle's identity: the order it was pushed in, kept when the
+    /// engine re-sorts or removes particles.
+    pub id: Vec<u64>,
+    next_id: u64,
     names: Vec<String>,
     fields: Vec<Vec<f64>>,
 }
@@ -80,6 +84,8 @@ impl Particles {
         self.radius.push(r);
         self.mass.push(m);
         self.inertia.push(0.4 * m * r * r);
+        self.id.push(self.next_id);
+        self.next_id += 1;
         for f in &mut self.fields {
             f.push(0.0);
         }
@@ -104,6 +110,29 @@ impl Particles {
     /// The column's values, mutable.
     pub fn values_mut(&mut self, id: FieldId) -> &mut [f64] {
         &mut self.fields[id.0]
+    }
+
+    /// Keep the particles `order` names, in that order (`order[new] = old`;
+    /// every array and extra column follows). Indices must be in range and
+    /// distinct: the engine's re-sorting and removal call it so.
+    pub fn gather(&mut self, order: &[usize]) {
+        fn pick<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
+            *v = order.iter().map(|&o| v[o]).collect();
+        }
+        pick(&mut self.position, order);
+        pick(&mut self.velocity, order);
+        pick(&mut self.omega, order);
+        pick(&mut self.force, order);
+        pick(&mut self.torque, order);
+        pick(&mut self.external_force, order);
+        pick(&mut self.external_torque, order);
+        pick(&mut self.radius, order);
+        pick(&mut self.mass, order);
+        pick(&mut self.inertia, order);
+        pick(&mut self.id, order);
+        for f in &mut self.fields {
+            pick(f, order);
+        }
     }
 
     /// Kinetic energy, translational and rotational (J).

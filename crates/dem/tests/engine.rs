@@ -14,6 +14,8 @@ fn cfg() -> DemConfig {
         hi: Vector3::repeat(0.05),
         material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
         wall: WallMaterial::Rigid,
+        leaving: Leaving::Error,
+        sort_every: 20,
     }
 }
 
@@ -149,4 +151,94 @@ fn extra_fields_follow_particles() {
     p.values_mut(moisture)[1] = 0.2;
     assert_eq!(p.values(moisture), &[0.0, 0.2]);
     assert_eq!(p.field("moisture"), moisture);
+}
+
+#[test]
+fn leaving_particles_are_removed_and_counted() {
+    let mut p = Particles::new();
+    let tag = p.field("tag");
+    for k in 0..3 {
+        p.push(Vector3::new(0.01 * k as f64, 0.0, 0.0499), 1.5e-3, 1500.0)
+            .unwrap();
+    }
+    p.values_mut(tag).copy_from_slice(&[10.0, 11.0, 12.0]);
+    p.velocity[1] = Vector3::new(0.0, 0.0, 10.0);
+    let mut c = cfg();
+    c.leaving = Leaving::Remove;
+    let mut dem = Dem::new(p, WallSet::new(), model(), c).unwrap();
+    dem.run(100).unwrap();
+    assert_eq!(dem.particles.len(), 2);
+    assert_eq!(dem.stats().removed, 1);
+    assert_eq!(dem.particles.id, vec![0, 2]);
+    assert_eq!(dem.particles.values(tag), &[10.0, 12.0]);
+}
+
+/// Two spheres pressed together by opposite forces and sheared below the
+/// Coulomb limit, with torques that keep them from rolling on each other:
+/// the tangential spring holds them (static friction). A run
+/// that exchanges the two in memory every 7 steps (`Dem::reorder`) and
+/// re-sorts by cell at every rebuild must match the one that never does.
+#[test]
+fn reordering_keeps_pair_history() {
+    let r = 1.5e-3;
+    let run = |shuffle: bool| {
+        let mut p = Particles::new();
+        p.push(Vector3::new(0.0, 0.0, 2.0 * r), r, 1500.0).unwrap();
+        p.push(Vector3::new(0.0, 0.0, 0.0), r, 1500.0).unwrap();
+        let mut c = cfg();
+        c.skin = 1e-12;
+        c.sort_every = u32::from(shuffle);
+        let mut dem = Dem::new(p, WallSet::new(), model(), c).unwrap();
+        let (n, t) = (1e-3, 0.05 * 0.1 * 1e-3);
+        for k in 0..3000 {
+            if shuffle && k % 7 == 3 {
+                dem.reorder(&[1, 0]).unwrap();
+            }
+            let p = &mut dem.particles;
+            for i in 0..2 {
+                let s = if p.id[i] == 0 { 1.0 } else { -1.0 };
+                p.external_force[i] = Vector3::new(s * t, 0.0, -s * n);
+                // Cancels the friction torque R t on each, so that the
+                // contact must stick with the spring carrying all of t.
+                p.external_torque[i] = Vector3::new(0.0, -r * t, 0.0);
+            }
+            dem.step().unwrap();
+        }
+        let mut x: Vec<(u64, Vector3<f64>)> = dem
+            .particles
+            .id
+            .iter()
+            .copied()
+            .zip(dem.particles.position.iter().copied())
+            .collect();
+        x.sort_by_key(|e| e.0);
+        (x, dem.stats())
+    };
+    let (a, sa) = run(false);
+    let (b, sb) = run(true);
+    assert_eq!(sa.sorts, 0);
+    assert!(sb.sorts > 1000, "{sb:?}");
+    // Stuck: the shear displacement is ~t / k_t ~ 1e-9 m, not the ~1e-5 m
+    // of free sliding.
+    let shear = (a[0].1 - a[1].1).x;
+    assert!(shear.abs() < 1e-8, "shear {shear}");
+    // A lost or wrongly signed history changes the tangential force by ~t
+    // and the positions by ~ (t/m) t_run^2 ~ 1e-5 m; the two runs agree to
+    // round-off of the 1e-3 m positions (1e-15 m).
+    for (p, q) in a.iter().zip(&b) {
+        assert!((p.1 - q.1).norm() < 1e-15, "{:?} vs {:?}", p.1, q.1);
+    }
+}
+
+#[test]
+fn reorder_refuses_bad_orders() {
+    let mut p = Particles::new();
+    p.push(Vector3::zeros(), 1.5e-3, 1500.0).unwrap();
+    p.push(Vector3::new(0.01, 0.0, 0.0), 1.5e-3, 1500.0)
+        .unwrap();
+    let mut dem = Dem::new(p, WallSet::new(), model(), cfg()).unwrap();
+    assert!(dem.reorder(&[0, 0]).is_err());
+    assert!(dem.reorder(&[2]).is_err());
+    dem.reorder(&[1]).unwrap();
+    assert_eq!(dem.particles.id, vec![1]);
 }

@@ -17,6 +17,8 @@ fn cfg(lo: Vector3<f64>, hi: Vector3<f64>, g: f64) -> DemConfig {
         hi,
         material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
         wall: WallMaterial::Rigid,
+        leaving: Leaving::Error,
+        sort_every: 20,
     }
 }
 
