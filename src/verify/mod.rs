@@ -7,6 +7,7 @@
 
 mod chung_ooi;
 mod dem;
+mod gas;
 pub use dem::{DropOutcome, three_body_drop};
 mod drag;
 mod hertz;
@@ -165,6 +166,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(spray::cases());
     v.extend(walls::cases());
     v.extend(dem::cases());
+    v.extend(gas::cases());
     v
 }
 

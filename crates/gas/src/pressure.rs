@@ -1,0 +1,520 @@
+//! The pressure equation `sum_f G_f (p_c - p_nb) + G_bc p_c = b_c` on the
+//! open cells (a symmetric positive (semi-)definite 7-point operator whose
+//! face conductances `G_f` carry the gas fraction and the implicit drag), and
+//! its solvers: conjugate gradients preconditioned by a geometric multigrid
+//! V-cycle (the default) or by the diagonal (Jacobi), for the comparison.
+//!
+//! Multigrid: cell-centred, coarsening by 2 per axis (an axis of one cell
+//! is not coarsened), coarse conductances the sum of the fine ones across a
+//! coarse face, halved along a coarsened axis (the path doubles), restriction
+//! by summation, piecewise-constant prolongation (the transpose), red-black
+//! Gauss-Seidel smoothing (red then black before, black then red after, so
+//! the preconditioner is symmetric), 20 sweeps on the coarsest level (64 cells at most). Every
+//! loop is parallel over z-planes and every reduction is summed in plane
+//! order, so the result is bit-identical for any thread count.
+
+use rayon::prelude::*;
+
+/// Which preconditioner the CG uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Preconditioner {
+    /// Diagonal scaling.
+    Jacobi,
+    /// One multigrid V-cycle.
+    #[default]
+    Multigrid,
+}
+
+/// One level of the operator.
+#[derive(Debug, Clone)]
+pub struct Level {
+    /// Cells per axis.
+    pub n: [usize; 3],
+    /// Periodic axes.
+    pub periodic: [bool; 3],
+    /// Conductance of the link from cell c to its + neighbour, per axis
+    /// (zero where there is none).
+    pub g: [Vec<f64>; 3],
+    /// Conductance to fixed-pressure boundaries (the diagonal's extra part).
+    pub g_bc: Vec<f64>,
+    /// Whether a cell is solved for (blocked cells are not).
+    pub active: Vec<bool>,
+    diag: Vec<f64>,
+    /// Conductance of the link to the - neighbour, per axis (from `g`).
+    gm: [Vec<f64>; 3],
+}
+
+impl Level {
+    /// A level of `n` cells with no links yet.
+    pub fn new(n: [usize; 3], periodic: [bool; 3]) -> Self {
+        let len = n[0] * n[1] * n[2];
+        Self {
+            n,
+            periodic,
+            g: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
+            g_bc: vec![0.0; len],
+            active: vec![true; len],
+            diag: vec![1.0; len],
+            gm: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.n[0] * self.n[1] * self.n[2]
+    }
+
+    fn plane(&self) -> usize {
+        self.n[0] * self.n[1]
+    }
+
+    fn stride(&self, a: usize) -> usize {
+        match a {
+            0 => 1,
+            1 => self.n[0],
+            _ => self.n[0] * self.n[1],
+        }
+    }
+
+    #[inline]
+    fn coord(&self, c: usize, a: usize) -> usize {
+        (c / self.stride(a)) % self.n[a]
+    }
+
+    #[inline]
+    fn coords(&self, c: usize) -> [usize; 3] {
+        [
+            c % self.n[0],
+            (c / self.n[0]) % self.n[1],
+            c / (self.n[0] * self.n[1]),
+        ]
+    }
+
+    /// The + neighbour along `a` of cell `c` at coordinate `x` on that axis,
+    /// with the wrap of a periodic axis.
+    #[inline]
+    fn up_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
+        if x + 1 < self.n[a] {
+            Some(c + self.stride(a))
+        } else if self.periodic[a] && self.n[a] > 1 {
+            Some(c - x * self.stride(a))
+        } else {
+            None
+        }
+    }
+
+    /// The - neighbour along `a`.
+    #[inline]
+    fn down_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
+        if x > 0 {
+            Some(c - self.stride(a))
+        } else if self.periodic[a] && self.n[a] > 1 {
+            Some(c + (self.n[a] - 1) * self.stride(a))
+        } else {
+            None
+        }
+    }
+
+    #[inline]
+    fn up(&self, c: usize, a: usize) -> Option<usize> {
+        self.up_at(c, a, self.coord(c, a))
+    }
+
+    #[inline]
+    fn down(&self, c: usize, a: usize) -> Option<usize> {
+        self.down_at(c, a, self.coord(c, a))
+    }
+
+    /// Diagonals from the links; call after setting them.
+    pub fn finish(&mut self) {
+        let len = self.len();
+        let mut diag = vec![0.0; len];
+        for (c, d) in diag.iter_mut().enumerate() {
+            if !self.active[c] {
+                *d = 1.0;
+                continue;
+            }
+            let mut s = self.g_bc[c];
+            for a in 0..3 {
+                s += self.g[a][c];
+                if let Some(m) = self.down(c, a) {
+                    s += self.g[a][m];
+                }
+            }
+            // An open cell with no links (an enclosed pocket) is decoupled.
+            *d = if s > 0.0 { s } else { 1.0 };
+        }
+        self.diag = diag;
+        for a in 0..3 {
+            let mut gm = vec![0.0; len];
+            for (c, v) in gm.iter_mut().enumerate() {
+                if let Some(m) = self.down(c, a) {
+                    *v = self.g[a][m];
+                }
+            }
+            self.gm[a] = gm;
+        }
+    }
+
+    /// Whether some cell is tied to a fixed pressure (else the operator is
+    /// singular, with the constants as null space).
+    pub fn has_dirichlet(&self) -> bool {
+        self.g_bc.iter().any(|&g| g > 0.0)
+    }
+
+    /// `(A p)_c` for one cell at coordinates `x`.
+    #[inline]
+    fn row(&self, p: &[f64], c: usize, x: [usize; 3]) -> f64 {
+        if !self.active[c] {
+            return p[c];
+        }
+        let pc = p[c];
+        let mut s = self.g_bc[c] * pc;
+        for a in 0..3 {
+            // A missing neighbour has zero conductance: any index will do.
+            let up = self.up_at(c, a, x[a]).unwrap_or(c);
+            let dn = self.down_at(c, a, x[a]).unwrap_or(c);
+            s += self.g[a][c] * (pc - p[up]) + self.gm[a][c] * (pc - p[dn]);
+        }
+        s
+    }
+
+    /// `y = A p`.
+    pub fn apply(&self, p: &[f64], y: &mut [f64]) {
+        let plane = self.plane();
+        let n0 = self.n[0];
+        y.par_chunks_mut(plane).enumerate().for_each(|(k, ys)| {
+            for (o, yv) in ys.iter_mut().enumerate() {
+                *yv = self.row(p, k * plane + o, [o % n0, o / n0, k]);
+            }
+        });
+    }
+
+    /// One Gauss-Seidel pass over the cells of one colour (`(i+j+k) % 2`),
+    /// computed from the present values into `tmp` and copied back.
+    fn colour_sweep(&self, p: &mut [f64], b: &[f64], tmp: &mut [f64], colour: usize) {
+        let plane = self.plane();
+        let n = self.n;
+        {
+            let p_ro: &[f64] = p;
+            tmp.par_chunks_mut(plane).enumerate().for_each(|(k, ts)| {
+                for (o, t) in ts.iter_mut().enumerate() {
+                    let c = k * plane + o;
+                    let (i, j) = (o % n[0], o / n[0]);
+                    if (i + j + k) % 2 != colour || !self.active[c] {
+                        *t = p_ro[c];
+                        continue;
+                    }
+                    // p_c = (b + sum G p_nb) / diag
+                    let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
+                    *t = r / self.diag[c];
+                }
+            });
+        }
+        p.copy_from_slice(tmp);
+    }
+
+    /// The next coarser level, or `None` if no axis can be coarsened.
+    fn coarsen(&self) -> Option<Level> {
+        let cn = self.n.map(|m| m.div_ceil(2));
+        if cn == self.n {
+            return None;
+        }
+        let mut lv = Level::new(cn, self.periodic);
+        lv.active.iter_mut().for_each(|a| *a = false);
+        let cs = [1, cn[0], cn[0] * cn[1]];
+        let coarse = |c: usize| -> usize {
+            let x = self.coords(c);
+            x[0] / 2 * cs[0] + x[1] / 2 * cs[1] + x[2] / 2 * cs[2]
+        };
+        for c in 0..self.len() {
+            let cc = coarse(c);
+            lv.active[cc] |= self.active[c];
+            lv.g_bc[cc] += 0.5 * self.g_bc[c];
+            for a in 0..3 {
+                let g = self.g[a][c];
+                if g == 0.0 {
+                    continue;
+                }
+                // A fine link that crosses a coarse face (not inside one
+                // coarse cell).
+                if let Some(u) = self.up(c, a).filter(|&u| coarse(u) != cc) {
+                    let _ = u;
+                    let f = if self.n[a] > 1 && cn[a] < self.n[a] {
+                        0.5
+                    } else {
+                        1.0
+                    };
+                    lv.g[a][cc] += f * g;
+                }
+            }
+        }
+        lv.finish();
+        Some(lv)
+    }
+
+    fn restrict(&self, r: &[f64], coarse: &Level, out: &mut [f64]) {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        let cn = coarse.n;
+        let cs = [1, cn[0], cn[0] * cn[1]];
+        let (n0, n1) = (self.n[0], self.n[1]);
+        for (c, &v) in r.iter().enumerate() {
+            let (i, j, k) = (c % n0, (c / n0) % n1, c / (n0 * n1));
+            out[i / 2 * cs[0] + j / 2 * cs[1] + k / 2 * cs[2]] += v;
+        }
+    }
+
+    fn prolong_add(&self, e: &[f64], coarse: &Level, x: &mut [f64]) {
+        let cn = coarse.n;
+        let cs = [1, cn[0], cn[0] * cn[1]];
+        let plane = self.plane();
+        let n0 = self.n[0];
+        x.par_chunks_mut(plane).enumerate().for_each(|(k, xs)| {
+            for (o, xv) in xs.iter_mut().enumerate() {
+                let c = k * plane + o;
+                if self.active[c] {
+                    let (i, j) = (o % n0, o / n0);
+                    *xv += e[i / 2 * cs[0] + j / 2 * cs[1] + k / 2 * cs[2]];
+                }
+            }
+        });
+    }
+}
+
+/// Sum in a fixed order (per z-plane, then the planes in order).
+fn dot(a: &[f64], b: &[f64], plane: usize) -> f64 {
+    let parts: Vec<f64> = a
+        .par_chunks(plane)
+        .zip(b.par_chunks(plane))
+        .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum())
+        .collect();
+    parts.iter().sum()
+}
+
+/// Remove the mean over the active cells.
+fn remove_mean(v: &mut [f64], active: &[bool]) {
+    let (s, n) = v
+        .iter()
+        .zip(active)
+        .filter(|(_, a)| **a)
+        .fold((0.0, 0usize), |(s, n), (x, _)| (s + x, n + 1));
+    if n > 0 {
+        let m = s / n as f64;
+        v.iter_mut()
+            .zip(active)
+            .filter(|(_, a)| **a)
+            .for_each(|(x, _)| *x -= m);
+    }
+}
+
+/// What a solve did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolveReport {
+    /// CG iterations.
+    pub iterations: usize,
+    /// Final residual norm over the right-hand side's norm.
+    pub relative_residual: f64,
+    /// Final root-mean-square residual (units of b).
+    pub rms_residual: f64,
+}
+
+/// The operator with its multigrid hierarchy and work arrays.
+#[derive(Debug, Clone)]
+pub struct PressureSolver {
+    levels: Vec<Level>,
+    work: Vec<[Vec<f64>; 3]>,
+    r: Vec<f64>,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    q: Vec<f64>,
+    /// The preconditioner.
+    pub preconditioner: Preconditioner,
+    /// Relative tolerance on the residual norm.
+    pub tolerance: f64,
+    /// Absolute tolerance on the RMS residual (units of b).
+    pub absolute_tolerance: f64,
+    /// Iteration cap.
+    pub max_iterations: usize,
+}
+
+impl PressureSolver {
+    /// A solver for the operator `fine` (links set, [`Level::finish`] done).
+    pub fn new(fine: Level) -> Self {
+        let mut s = Self {
+            levels: vec![fine],
+            work: Vec::new(),
+            r: Vec::new(),
+            z: Vec::new(),
+            d: Vec::new(),
+            q: Vec::new(),
+            preconditioner: Preconditioner::Multigrid,
+            tolerance: 1e-8,
+            absolute_tolerance: 0.0,
+            max_iterations: 500,
+        };
+        s.rebuild_hierarchy();
+        s
+    }
+
+    /// The finest level (to update the conductances in place; call
+    /// [`PressureSolver::rebuild_hierarchy`] after).
+    pub fn fine_mut(&mut self) -> &mut Level {
+        &mut self.levels[0]
+    }
+
+    /// Recompute the diagonal and the coarse levels from the finest level.
+    pub fn rebuild_hierarchy(&mut self) {
+        self.levels.truncate(1);
+        self.levels[0].finish();
+        while self.levels.last().expect("a level").len() > 64 {
+            match self.levels.last().expect("a level").coarsen() {
+                Some(c) => self.levels.push(c),
+                None => break,
+            }
+        }
+        self.work = self
+            .levels
+            .iter()
+            .map(|l| [vec![0.0; l.len()], vec![0.0; l.len()], vec![0.0; l.len()]])
+            .collect();
+        let n = self.levels[0].len();
+        for v in [&mut self.r, &mut self.z, &mut self.d, &mut self.q] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+    }
+
+    /// Levels in the hierarchy.
+    pub fn depth(&self) -> usize {
+        self.levels.len()
+    }
+
+    fn vcycle(&mut self, level: usize) {
+        // work[level] = [x, b, tmp]
+        let last = level + 1 == self.levels.len();
+        let (left, right) = self.work.split_at_mut(level + 1);
+        let [x, b, tmp] = &mut left[level];
+        let lv = &self.levels[level];
+        x.iter_mut().for_each(|v| *v = 0.0);
+        if last {
+            for _ in 0..10 {
+                lv.colour_sweep(x, b, tmp, 0);
+                lv.colour_sweep(x, b, tmp, 1);
+            }
+            for _ in 0..10 {
+                lv.colour_sweep(x, b, tmp, 1);
+                lv.colour_sweep(x, b, tmp, 0);
+            }
+            return;
+        }
+        lv.colour_sweep(x, b, tmp, 0);
+        lv.colour_sweep(x, b, tmp, 1);
+        // residual into tmp
+        lv.apply(x, tmp);
+        tmp.iter_mut()
+            .zip(b.iter())
+            .for_each(|(t, bv)| *t = bv - *t);
+        let coarse = &self.levels[level + 1];
+        lv.restrict(tmp, coarse, &mut right[0][1]);
+        self.vcycle(level + 1);
+        let (left, right) = self.work.split_at_mut(level + 1);
+        let [x, b, tmp] = &mut left[level];
+        let lv = &self.levels[level];
+        lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
+        lv.colour_sweep(x, b, tmp, 1);
+        lv.colour_sweep(x, b, tmp, 0);
+    }
+
+    fn precondition(&mut self) {
+        match self.preconditioner {
+            Preconditioner::Jacobi => {
+                let d = &self.levels[0].diag;
+                self.z
+                    .par_iter_mut()
+                    .zip(self.r.par_iter())
+                    .zip(d.par_iter())
+                    .for_each(|((z, r), d)| *z = r / d);
+            }
+            Preconditioner::Multigrid => {
+                self.work[0][1].copy_from_slice(&self.r);
+                self.vcycle(0);
+                self.z.copy_from_slice(&self.work[0][0]);
+            }
+        }
+    }
+
+    /// Solve `A x = b` from the initial guess in `x` (a warm start).
+    pub fn solve(&mut self, b: &[f64], x: &mut [f64]) -> SolveReport {
+        let lv = &self.levels[0];
+        let plane = lv.plane();
+        let n_active = lv.active.iter().filter(|a| **a).count().max(1) as f64;
+        let singular = !lv.has_dirichlet();
+        let mut bb = b.to_vec();
+        for (c, v) in bb.iter_mut().enumerate() {
+            if !lv.active[c] {
+                *v = 0.0;
+            }
+        }
+        if singular {
+            remove_mean(&mut bb, &lv.active);
+        }
+        for (c, v) in x.iter_mut().enumerate() {
+            if !lv.active[c] {
+                *v = 0.0;
+            }
+        }
+        let bnorm = dot(&bb, &bb, plane).sqrt();
+        lv.apply(x, &mut self.q);
+        let mut r = std::mem::take(&mut self.r);
+        r.iter_mut()
+            .zip(bb.iter().zip(self.q.iter()))
+            .for_each(|(r, (b, q))| *r = b - q);
+        self.r = r;
+        let target = (self.tolerance * bnorm).max(self.absolute_tolerance * n_active.sqrt());
+        let mut rnorm = dot(&self.r, &self.r, plane).sqrt();
+        let mut it = 0;
+        if rnorm > target {
+            self.precondition();
+            if singular {
+                remove_mean(&mut self.z, &self.levels[0].active);
+            }
+            self.d.copy_from_slice(&self.z);
+            let mut rz = dot(&self.r, &self.z, plane);
+            while it < self.max_iterations {
+                it += 1;
+                self.levels[0].apply(&self.d, &mut self.q);
+                let dq = dot(&self.d, &self.q, plane);
+                if dq <= 0.0 {
+                    break;
+                }
+                let alpha = rz / dq;
+                x.par_iter_mut()
+                    .zip(self.d.par_iter())
+                    .for_each(|(x, d)| *x += alpha * d);
+                self.r
+                    .par_iter_mut()
+                    .zip(self.q.par_iter())
+                    .for_each(|(r, q)| *r -= alpha * q);
+                rnorm = dot(&self.r, &self.r, plane).sqrt();
+                if rnorm <= target {
+                    break;
+                }
+                self.precondition();
+                if singular {
+                    remove_mean(&mut self.z, &self.levels[0].active);
+                }
+                let rz_new = dot(&self.r, &self.z, plane);
+                let beta = rz_new / rz;
+                rz = rz_new;
+                self.d
+                    .par_iter_mut()
+                    .zip(self.z.par_iter())
+                    .for_each(|(d, z)| *d = z + beta * *d);
+            }
+        }
+        SolveReport {
+            iterations: it,
+            relative_residual: if bnorm > 0.0 { rnorm / bnorm } else { 0.0 },
+            rms_residual: rnorm / n_active.sqrt(),
+        }
+    }
+}
