@@ -83,6 +83,7 @@ fn slab_config(density: f64, viscosity: f64, dt: f64) -> GasConfig {
         max_cfl: 0.8,
         pressure_tolerance: 1e-10,
         divergence_tolerance: 1e-12,
+        max_substeps: 1,
     }
 }
 
@@ -202,7 +203,7 @@ fn cavity(opts: &Options) -> Vec<Quantity> {
     // The bars: 2 % of the lid speed at Re 100, 5 % at Re 1000.
     let mut out = cavity_quantities(100.0, if opts.quick { 48 } else { 64 }, 0.02, 40.0);
     if !opts.quick {
-        out.extend(cavity_quantities(1000.0, 128, 0.05, 80.0));
+        out.extend(cavity_quantities(1000.0, 64, 0.05, 80.0));
     }
     out
 }

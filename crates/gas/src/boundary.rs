@@ -73,8 +73,9 @@ pub enum Boundary {
     Slip,
     /// Periodic with the opposite side (which must be periodic too).
     Periodic,
-    /// Prescribed normal (interstitial) velocity into the domain per
-    /// boundary face (m/s),
+    /// Prescribed superficial normal velocity into the domain per boundary
+    /// face (m/s; the face's gas velocity is it over the eps of the cell it
+    /// opens on),
     /// the first other axis fastest ([`Side::others`]); zero tangential
     /// velocity. Scalars enter at the values given in the scalar.
     Inlet {

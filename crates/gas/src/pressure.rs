@@ -315,6 +315,8 @@ pub struct SolveReport {
     pub relative_residual: f64,
     /// Final root-mean-square residual (units of b).
     pub rms_residual: f64,
+    /// Whether the tolerance was met within the iteration cap.
+    pub converged: bool,
 }
 
 /// The operator with its multigrid hierarchy and work arrays.
@@ -515,6 +517,7 @@ impl PressureSolver {
             iterations: it,
             relative_residual: if bnorm > 0.0 { rnorm / bnorm } else { 0.0 },
             rms_residual: rnorm / n_active.sqrt(),
+            converged: rnorm <= target,
         }
     }
 }

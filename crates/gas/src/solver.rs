@@ -63,6 +63,10 @@ pub struct GasConfig {
     /// Absolute tolerance of the pressure solve, as an RMS continuity
     /// residual (1/s).
     pub divergence_tolerance: f64,
+    /// Sub-steps a step may split into when the CFL or viscous number of
+    /// `dt` is beyond its limit (eps interpolated linearly across them);
+    /// 1: a checked step, an error beyond the limit.
+    pub max_substeps: u32,
 }
 
 impl GasConfig {
@@ -78,6 +82,7 @@ impl GasConfig {
             max_cfl: 0.8,
             pressure_tolerance: 1e-9,
             divergence_tolerance: 1e-10,
+            max_substeps: 1,
         }
     }
 }
@@ -110,6 +115,8 @@ pub struct StepReport {
     /// Viscous number `dt nu sum_a 2 / h_a^2`, with nu the largest of the
     /// kinematic viscosity and the scalars' diffusivities.
     pub viscous_number: f64,
+    /// Sub-steps taken.
+    pub substeps: u32,
 }
 
 /// The gas solver.
@@ -412,6 +419,18 @@ impl Gas {
                     self.u[a][c + s[a]] = 0.0;
                 }
             }
+        }
+        let eps = self.eps_next.clone();
+        self.apply_inlets(&eps);
+    }
+
+    /// Set the inlet faces to the superficial speed over the gas fraction
+    /// of the cell they open on (so that `eps u` at the face is the
+    /// prescribed superficial speed).
+    fn apply_inlets(&mut self, eps: &[f64]) {
+        let n = self.mesh.n();
+        let s = self.mesh.stride();
+        for a in 0..3 {
             for high in [false, true] {
                 if let Boundary::Inlet { velocity } = self.side_bc(a, high).clone() {
                     let side = Side { axis: a, high };
@@ -423,7 +442,8 @@ impl Gas {
                             x[p] = jp as isize;
                             x[q] = jq as isize;
                             let f = self.mesh.idx(x[0], x[1], x[2]);
-                            let v = velocity[jp + n[p] * jq];
+                            let cell = if high { f - s[a] } else { f };
+                            let v = velocity[jp + n[p] * jq] / eps[cell];
                             self.u[a][f] = if high { -v } else { v };
                         }
                     }
@@ -639,8 +659,65 @@ impl Gas {
         })
     }
 
-    /// Advance one step.
+    /// Advance one step of `dt`, split into sub-steps if the CFL or viscous
+    /// number calls for it and `max_substeps` allows.
     pub fn step(&mut self) -> Result<StepReport, GasError> {
+        let dt = self.cfg.dt;
+        let (cfl, visc) = self.stability_numbers(dt);
+        let need = (cfl / self.cfg.max_cfl).max(visc / 0.9);
+        let k = if need.is_finite() {
+            need.ceil().max(1.0)
+        } else {
+            f64::INFINITY
+        };
+        if k <= 1.0 || self.cfg.max_substeps <= 1 {
+            let mut r = self.single_step()?;
+            r.substeps = 1;
+            self.step += 1;
+            return Ok(r);
+        }
+        if k > f64::from(self.cfg.max_substeps) {
+            return Err(GasError::TimeStep {
+                dt,
+                why: "sub-steps needed (CFL or viscous number over its limit)",
+                value: k,
+                limit: f64::from(self.cfg.max_substeps),
+            });
+        }
+        let k = k as u32;
+        let (e0, e1) = (self.eps.clone(), self.eps_next.clone());
+        self.cfg.dt = dt / f64::from(k);
+        let mut report = StepReport::default();
+        let mut worst = 0.0f64;
+        let mut result = Ok(());
+        for j in 1..=k {
+            let t = f64::from(j) / f64::from(k);
+            for &c in &self.compact {
+                self.eps_next[c] = e0[c] + t * (e1[c] - e0[c]);
+            }
+            match self.single_step() {
+                Ok(r) => {
+                    worst = worst.max(r.continuity_residual);
+                    report = r;
+                }
+                Err(e) => {
+                    result = Err(e);
+                    break;
+                }
+            }
+        }
+        self.cfg.dt = dt;
+        result?;
+        self.step += 1;
+        report.continuity_residual = worst;
+        report.substeps = k;
+        Ok(report)
+    }
+
+    fn single_step(&mut self) -> Result<StepReport, GasError> {
+        let eps_in = std::mem::take(&mut self.eps_next);
+        self.apply_inlets(&eps_in);
+        self.eps_next = eps_in;
         let (cfl, visc) = self.check_time_step()?;
         let dt = self.cfg.dt;
         let rho = self.cfg.density;
@@ -812,9 +889,7 @@ impl Gas {
         let mut pc = std::mem::take(&mut self.pc);
         let report = self.solver.solve(&self.rhs, &mut pc);
         self.pc = pc;
-        if !(report.relative_residual <= 1e3 * self.cfg.pressure_tolerance
-            || report.rms_residual <= 1e3 * self.cfg.divergence_tolerance.max(1e-300))
-        {
+        if !report.converged {
             self.eps = eps;
             self.eps_next = eps_next;
             return Err(GasError::PressureSolve {
@@ -932,13 +1007,13 @@ impl Gas {
         eps.copy_from_slice(&eps_next);
         self.eps = eps;
         self.eps_next = eps_next;
-        self.step += 1;
         self.time += dt;
         Ok(StepReport {
             pressure: report,
             continuity_residual: resid,
             cfl,
             viscous_number: visc,
+            substeps: 1,
         })
     }
 
