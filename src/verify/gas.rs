@@ -285,7 +285,7 @@ fn poiseuille(_: &Options) -> Vec<Quantity> {
 }
 
 fn poiseuille_sweep(_: &Options) -> Vec<Quantity> {
-    [8, 16, 32, 64, 128]
+    [8, 16, 32, 64]
         .into_iter()
         .map(|n| poiseuille_quantity(n, 1.0))
         .collect()

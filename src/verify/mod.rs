@@ -9,6 +9,7 @@ mod chung_ooi;
 mod dem;
 mod gas;
 pub use dem::{DropOutcome, three_body_drop};
+pub use gas::{CavityResult, run_cavity};
 mod drag;
 mod hertz;
 mod psychro;
