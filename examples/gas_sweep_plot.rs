@@ -49,7 +49,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .margin(14)
             .x_label_area_size(50)
             .y_label_area_size(80)
-            .build_cartesian_2d((1e-4f64..100.0f64).log_scale(), (1e-6f64..1.0f64).log_scale())?;
+            .build_cartesian_2d(
+                (1e-4f64..100.0f64).log_scale(),
+                (1e-6f64..1.0f64).log_scale(),
+            )?;
         chart
             .configure_mesh()
             .x_desc("wall time of the run (s)")
@@ -61,7 +64,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             chart
                 .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))?
                 .label(name.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
             chart.draw_series(pts.iter().map(|p| Circle::new(*p, 4, color.filled())))?;
         }
         chart

@@ -6,6 +6,7 @@
 //! (the interface of DESIGN.md); `--sweep` repeats a case over its cost knob.
 
 mod chung_ooi;
+mod coupling;
 mod dem;
 mod gas;
 pub use dem::{DropOutcome, three_body_drop};
@@ -168,6 +169,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(walls::cases());
     v.extend(dem::cases());
     v.extend(gas::cases());
+    v.extend(coupling::cases());
     v
 }
 

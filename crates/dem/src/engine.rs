@@ -164,7 +164,13 @@ impl Dem {
         let pp = PairProperties::particle_particle(&probe, &probe);
         let pw = PairProperties::particle_wall(&probe, &cfg.wall);
         let rmax = particles.radius.iter().cloned().fold(0.0, f64::max);
-        let grid = CellGrid::new(cfg.lo, cfg.hi, (2.0 * rmax + cfg.skin).max(1e-9));
+        // At most 27 cells per particle (and 4,096 for a few particles).
+        let grid = CellGrid::new(
+            cfg.lo,
+            cfg.hi,
+            (2.0 * rmax + cfg.skin).max(1e-9),
+            (27 * particles.len()).max(4096),
+        );
         let n = particles.len();
         let mut dem = Self {
             particles,

@@ -14,9 +14,21 @@ pub struct CellGrid {
 }
 
 impl CellGrid {
-    /// A grid over `[lo, hi]` with cubic cells of at least `cell` (m).
-    pub fn new(lo: Vector3<f64>, hi: Vector3<f64>, cell: f64) -> Self {
+    /// A grid over `[lo, hi]` with cubic cells of at least `cell` (m) and
+    /// at most `max_cells` cells (larger cells where the domain is much
+    /// larger than the particles fill: one particle in a 45 m column does
+    /// not need 1e8 cells; the search stays exact, only coarser).
+    pub fn new(lo: Vector3<f64>, hi: Vector3<f64>, cell: f64, max_cells: usize) -> Self {
         let span = hi - lo;
+        let count = |c: f64| {
+            (0..3)
+                .map(|k| (span[k] / c).floor().max(1.0))
+                .product::<f64>()
+        };
+        let mut cell = cell;
+        while count(cell) > max_cells.max(1) as f64 {
+            cell *= 1.25;
+        }
         let dims = [0, 1, 2].map(|k| ((span[k] / cell).floor() as usize).max(1));
         let cell = (0..3)
             .map(|k| span[k] / dims[k] as f64)

@@ -9,7 +9,8 @@
 //! coarse face, halved along a coarsened axis (the path doubles), restriction
 //! by summation, piecewise-constant prolongation (the transpose), red-black
 //! Gauss-Seidel smoothing (red then black before, black then red after, so
-//! the preconditioner is symmetric), 20 sweeps on the coarsest level (64 cells at most). Every
+//! the preconditioner is symmetric), a dense Cholesky solve on the coarsest level (64 cells at most; 20 sweeps if
+//! it is not definite). Every
 //! loop is parallel over z-planes and every reduction is summed in plane
 //! order, so the result is bit-identical for any thread count.
 
@@ -213,6 +214,38 @@ impl Level {
         p.copy_from_slice(tmp);
     }
 
+    /// The Cholesky factor of the level as a dense matrix (for the coarsest
+    /// level, at most a few hundred cells). A singular operator (no fixed
+    /// pressure) is made definite by adding `alpha 1 1^T` over the active
+    /// cells, which leaves the solution of a zero-mean right-hand side the
+    /// zero-mean solution.
+    fn dense_cholesky(&self) -> Option<nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>> {
+        let n = self.len();
+        if n > 512 {
+            return None;
+        }
+        let mut a = nalgebra::DMatrix::<f64>::zeros(n, n);
+        let mut e = vec![0.0; n];
+        for j in 0..n {
+            e[j] = 1.0;
+            for i in 0..n {
+                a[(i, j)] = self.row(&e, i, self.coords(i));
+            }
+            e[j] = 0.0;
+        }
+        if !self.has_dirichlet() {
+            let active: Vec<usize> = (0..n).filter(|&c| self.active[c]).collect();
+            let alpha = active.iter().map(|&c| self.diag[c]).sum::<f64>()
+                / (active.len().max(1) as f64).powi(2);
+            for &i in &active {
+                for &j in &active {
+                    a[(i, j)] += alpha;
+                }
+            }
+        }
+        nalgebra::linalg::Cholesky::new(a)
+    }
+
     /// The next coarser level, or `None` if no axis can be coarsened.
     fn coarsen(&self) -> Option<Level> {
         let cn = self.n.map(|m| m.div_ceil(2));
@@ -323,6 +356,7 @@ pub struct SolveReport {
 #[derive(Debug, Clone)]
 pub struct PressureSolver {
     levels: Vec<Level>,
+    coarse: Option<nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>>,
     work: Vec<[Vec<f64>; 3]>,
     r: Vec<f64>,
     z: Vec<f64>,
@@ -343,6 +377,7 @@ impl PressureSolver {
     pub fn new(fine: Level) -> Self {
         let mut s = Self {
             levels: vec![fine],
+            coarse: None,
             work: Vec::new(),
             r: Vec::new(),
             z: Vec::new(),
@@ -373,6 +408,7 @@ impl PressureSolver {
                 None => break,
             }
         }
+        self.coarse = self.levels.last().and_then(|l| l.dense_cholesky());
         self.work = self
             .levels
             .iter()
@@ -398,6 +434,11 @@ impl PressureSolver {
         let lv = &self.levels[level];
         x.iter_mut().for_each(|v| *v = 0.0);
         if last {
+            if let Some(ch) = &self.coarse {
+                let sol = ch.solve(&nalgebra::DVector::from_column_slice(b));
+                x.copy_from_slice(sol.as_slice());
+                return;
+            }
             for _ in 0..10 {
                 lv.colour_sweep(x, b, tmp, 0);
                 lv.colour_sweep(x, b, tmp, 1);

@@ -147,6 +147,7 @@ pub struct Gas {
     flux: [Vec<f64>; 3],
     unknown: [Vec<bool>; 3],
     compact: Vec<usize>,
+    source_impulse: [f64; 3],
     solver: PressureSolver,
     rhs: Vec<f64>,
     pc: Vec<f64>,
@@ -224,6 +225,7 @@ impl Gas {
             rhs: vec![0.0; compact.len()],
             pc: vec![0.0; compact.len()],
             compact,
+            source_impulse: [0.0; 3],
             solver,
             step: 0,
             time: 0.0,
@@ -690,6 +692,7 @@ impl Gas {
         let mut report = StepReport::default();
         let mut worst = 0.0f64;
         let mut result = Ok(());
+        let mut impulse = [0.0; 3];
         for j in 1..=k {
             let t = f64::from(j) / f64::from(k);
             for &c in &self.compact {
@@ -699,6 +702,9 @@ impl Gas {
                 Ok(r) => {
                     worst = worst.max(r.continuity_residual);
                     report = r;
+                    for a in 0..3 {
+                        impulse[a] += self.source_impulse[a];
+                    }
                 }
                 Err(e) => {
                     result = Err(e);
@@ -708,6 +714,7 @@ impl Gas {
         }
         self.cfg.dt = dt;
         result?;
+        self.source_impulse = impulse;
         self.step += 1;
         report.continuity_residual = worst;
         report.substeps = k;
@@ -763,10 +770,18 @@ impl Gas {
             );
             let (e0, e1) = (&eps, &eps_next);
             let (us, af) = (&mut self.ustar[a], &mut self.af[a]);
-            us.par_chunks_mut(plane)
+            // A cell's source goes half to each of its two faces along a, or
+            // all to one if the other is closed, so that the faces carry the
+            // cells' whole source (momentum conservation with the particles).
+            let periodic = self.bc[2 * a] == Boundary::Periodic;
+            let share = |other_open: bool| if periodic || other_open { 0.5 } else { 1.0 };
+            let vol_dt = self.mesh.cell_volume() * dt;
+            let impulse: Vec<f64> = us
+                .par_chunks_mut(plane)
                 .zip(af.par_chunks_mut(plane))
                 .enumerate()
-                .for_each(|(kp, (us, af))| {
+                .map(|(kp, (us, af))| {
+                    let mut impulse = 0.0;
                     for o in 0..us.len() {
                         let f = kp * plane + o;
                         if !unknown[f] {
@@ -806,8 +821,10 @@ impl Gas {
                             diff += (ehi * (u[f + sb] - u[f]) - elo * (u[f] - u[f - sb]))
                                 / (h[b] * h[b]);
                         }
+                        let sf = share(unknown[f + sa]) * src[f] + share(unknown[cl]) * src[cl];
+                        impulse += sf * vol_dt;
                         let body = ef0 * rho * g[a]
-                            + 0.5 * (src[f] + src[cl])
+                            + sf
                             + 0.5 * rho * (q[f] * jet[f][a] + q[cl] * jet[cl][a]);
                         let kf = 0.5 * (drag[f] + drag[cl]);
                         let hh = rho * ef0 * u[f] + dt * (-rho * conv + mu * diff + body);
@@ -819,7 +836,10 @@ impl Gas {
                         };
                         af[o] = dt * e / aa;
                     }
-                });
+                    impulse
+                })
+                .collect();
+            self.source_impulse[a] = impulse.iter().sum();
         }
         // The periodic copy faces take the predicted face 0.
         let n = self.mesh.n();
@@ -1007,6 +1027,12 @@ impl Gas {
         eps.copy_from_slice(&eps_next);
         self.eps = eps;
         self.eps_next = eps_next;
+        // Ghosts of the new field, for interpolation between steps.
+        for a in 0..3 {
+            let mut u = std::mem::take(&mut self.u[a]);
+            self.fill_face_ghosts(a, &mut u);
+            self.u[a] = u;
+        }
         self.time += dt;
         Ok(StepReport {
             pressure: report,
@@ -1112,6 +1138,64 @@ impl Gas {
         )
     }
 
+    /// Gas velocity at a point, trilinear in each component's face grid
+    /// (ghost faces give the wall values near walls); zero outside the mesh.
+    pub fn velocity_at(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let (lo, h, n) = (self.mesh.lo(), self.mesh.h(), self.mesh.n());
+        let g = GHOST as isize;
+        let mut out = Vector3::zeros();
+        for a in 0..3 {
+            let mut i0 = [0isize; 3];
+            let mut t = [0.0; 3];
+            for b in 0..3 {
+                let xi = (p[b] - lo[b]) / h[b] - if b == a { 0.0 } else { 0.5 };
+                let top = n[b] as isize + if b == a { 1 } else { 0 };
+                let f = xi.floor().clamp(-(g - 1) as f64, (top + g - 2) as f64);
+                i0[b] = f as isize;
+                t[b] = (xi - f).clamp(0.0, 1.0);
+            }
+            let u = &self.u[a];
+            let mut v = 0.0;
+            for dz in 0..2 {
+                for dy in 0..2 {
+                    for dx in 0..2 {
+                        let w = (if dx == 1 { t[0] } else { 1.0 - t[0] })
+                            * (if dy == 1 { t[1] } else { 1.0 - t[1] })
+                            * (if dz == 1 { t[2] } else { 1.0 - t[2] });
+                        if w != 0.0 {
+                            v += w * u[self.mesh.idx(i0[0] + dx, i0[1] + dy, i0[2] + dz)];
+                        }
+                    }
+                }
+            }
+            out[a] = v;
+        }
+        out
+    }
+
+    /// Pressure gradient at a cell centre: the mean of the face gradients
+    /// on its two sides per axis (a closed face counts as zero gradient).
+    pub fn pressure_gradient(&self, c: usize) -> Vector3<f64> {
+        let s = self.mesh.stride();
+        let h = self.mesh.h();
+        let mut g = Vector3::zeros();
+        for a in 0..3 {
+            let lo = if self.unknown[a][c] {
+                (self.p[c] - self.p[c - s[a]]) / h[a]
+            } else {
+                0.0
+            };
+            let up = c + s[a];
+            let hi = if self.unknown[a][up] {
+                (self.p[up] - self.p[c]) / h[a]
+            } else {
+                0.0
+            };
+            g[a] = 0.5 * (lo + hi);
+        }
+        g
+    }
+
     /// Total gas volume `sum eps V` over the open cells (m3); times the
     /// density, the gas mass.
     pub fn gas_volume(&self) -> f64 {
@@ -1127,6 +1211,13 @@ impl Gas {
             })
             .collect();
         parts.iter().sum()
+    }
+
+    /// The momentum (N s) the explicit `source` put into the gas in the last
+    /// step, per axis, summed over the faces it was applied on (with
+    /// sub-steps: of the last sub-step).
+    pub fn source_impulse(&self) -> Vector3<f64> {
+        Vector3::from(self.source_impulse)
     }
 
     /// The pressure solver (to pick the preconditioner, read its depth).

@@ -1,0 +1,285 @@
+//! The coupled step: `interval` DEM steps against the frozen gas, then one
+//! gas step with the time-averaged momentum source and the new eps.
+
+use std::time::Instant;
+
+use granflow_dem::Dem;
+use granflow_drag::DragModel;
+use granflow_drag::force::model_b_particle_force;
+use granflow_gas::{Gas, ModelForm, StepReport};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+use crate::error::CouplingError;
+use crate::void_fraction::{VoidFraction, VoidFractionField, compute};
+
+/// What a coupled run uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CouplingConfig {
+    /// The drag law and its policy below its range.
+    pub drag: DragModel,
+    /// Model A or B (must match the gas solver's).
+    pub model: ModelForm,
+    /// Particle volume to eps.
+    pub void_fraction: VoidFraction,
+    /// Lower clamp of eps (counted when it acts).
+    pub eps_min: f64,
+    /// DEM steps per gas step.
+    pub interval: usize,
+}
+
+/// Wall time spent, by part (s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Timing {
+    /// DEM steps.
+    pub dem_s: f64,
+    /// Interpolation, forces, eps and sources.
+    pub coupling_s: f64,
+    /// Gas steps.
+    pub gas_s: f64,
+}
+
+/// What one interval exchanged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IntervalReport {
+    /// Momentum the particles received from the drag over the interval
+    /// (N s).
+    pub particle_impulse: Vector3<f64>,
+    /// Momentum the gas solver applied from the particles' source (N s).
+    pub gas_impulse: Vector3<f64>,
+    /// Particle volume the eps clamp could not represent (m3).
+    pub clamped_volume: f64,
+    /// Smallest eps before the clamp.
+    pub min_eps_unclamped: f64,
+    /// The gas step.
+    pub gas: StepReport,
+}
+
+/// A coupled DEM-CFD run.
+pub struct Coupling {
+    /// The particles.
+    pub dem: Dem,
+    /// The gas.
+    pub gas: Gas,
+    cfg: CouplingConfig,
+    weights: Vec<(u32, f64)>,
+    offsets: Vec<u32>,
+    field: VoidFractionField,
+    impulse: Vec<Vector3<f64>>,
+    timing: Timing,
+    intervals: u64,
+}
+
+fn check_interval(dem: &Dem, gas: &Gas, interval: usize) -> Result<(), CouplingError> {
+    let (dd, dg) = (dem.config().dt, gas.config().dt);
+    if interval == 0 || ((interval as f64 * dd) / dg - 1.0).abs() > 1e-9 {
+        return Err(CouplingError::InvalidParameter {
+            name: "interval",
+            value: interval as f64,
+            expected: "DEM steps that make exactly one gas step (gas dt / DEM dt)",
+        });
+    }
+    Ok(())
+}
+
+impl Coupling {
+    /// Couple `dem` and `gas`; eps of the gas is set from the particles.
+    pub fn new(dem: Dem, mut gas: Gas, cfg: CouplingConfig) -> Result<Self, CouplingError> {
+        check_interval(&dem, &gas, cfg.interval)?;
+        if !(cfg.eps_min > 0.0 && cfg.eps_min < 1.0) {
+            return Err(CouplingError::InvalidParameter {
+                name: "eps_min",
+                value: cfg.eps_min,
+                expected: "in (0, 1)",
+            });
+        }
+        if cfg.model != gas.config().model {
+            return Err(CouplingError::InvalidParameter {
+                name: "model",
+                value: f64::NAN,
+                expected: "the gas solver's model form",
+            });
+        }
+        let (mut weights, mut offsets) = (Vec::new(), Vec::new());
+        let p = &dem.particles;
+        let field = compute(
+            cfg.void_fraction,
+            gas.mesh(),
+            &p.position,
+            &p.radius,
+            cfg.eps_min,
+            &mut weights,
+            &mut offsets,
+        )?;
+        gas.set_eps(&field.eps)?;
+        let n = p.len();
+        Ok(Self {
+            dem,
+            gas,
+            cfg,
+            weights,
+            offsets,
+            field,
+            impulse: vec![Vector3::zeros(); n],
+            timing: Timing::default(),
+            intervals: 0,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &CouplingConfig {
+        &self.cfg
+    }
+    /// Time spent so far.
+    pub fn timing(&self) -> Timing {
+        self.timing
+    }
+    /// The present eps field and its clamp accounting.
+    pub fn void_fraction(&self) -> &VoidFractionField {
+        &self.field
+    }
+    /// Intervals done.
+    pub fn intervals(&self) -> u64 {
+        self.intervals
+    }
+
+    /// Change the coupling interval (the gas step becomes `interval` DEM
+    /// steps).
+    pub fn set_interval(&mut self, interval: usize) -> Result<(), CouplingError> {
+        if interval == 0 {
+            return Err(CouplingError::InvalidParameter {
+                name: "interval",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        self.gas.set_dt(interval as f64 * self.dem.config().dt)?;
+        self.cfg.interval = interval;
+        Ok(())
+    }
+
+    /// One interval: `interval` DEM steps, then one gas step.
+    pub fn step(&mut self) -> Result<IntervalReport, CouplingError> {
+        let t0 = Instant::now();
+        let n = self.dem.particles.len();
+        let dt = self.dem.config().dt;
+        let gas = &self.gas;
+        let cfg = self.cfg;
+        let (rho, mu) = (gas.config().density, gas.config().viscosity);
+        let g = gas.config().gravity;
+        // Frozen per particle over the interval: eps and grad p from its
+        // cells at the start.
+        let (w, off) = (&self.weights, &self.offsets);
+        let frozen: Vec<(f64, Vector3<f64>)> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let cells = &w[off[i] as usize..off[i + 1] as usize];
+                let mut e = 0.0;
+                let mut gp = Vector3::zeros();
+                for &(c, f) in cells {
+                    e += f * gas.eps()[c as usize];
+                    gp += f * gas.pressure_gradient(c as usize);
+                }
+                (e, gp)
+            })
+            .collect();
+        self.impulse.iter_mut().for_each(|v| *v = Vector3::zeros());
+        self.timing.coupling_s += t0.elapsed().as_secs_f64();
+        for _ in 0..cfg.interval {
+            let t1 = Instant::now();
+            let p = &mut self.dem.particles;
+            if p.len() != n {
+                return Err(CouplingError::InvalidParameter {
+                    name: "particle count",
+                    value: p.len() as f64,
+                    expected: "constant within a coupling interval (remove particles between intervals)",
+                });
+            }
+            let (x, v, r) = (&p.position, &p.velocity, &p.radius);
+            let gas = &self.gas;
+            // Per particle: (the exchange force, the total gas force).
+            type Pair = (Vector3<f64>, Vector3<f64>);
+            let forces: Result<Vec<Pair>, CouplingError> = (0..n)
+                .into_par_iter()
+                .map(|i| {
+                    let (eps, gp) = frozen[i];
+                    let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
+                    let u = gas.velocity_at(&x[i]);
+                    let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
+                    Ok(match cfg.model {
+                        ModelForm::A => (drag, drag - gp * vol),
+                        ModelForm::B => {
+                            let fb = model_b_particle_force(&drag, eps, vol, rho, &g);
+                            (drag / eps, fb)
+                        }
+                    })
+                })
+                .collect();
+            let forces = forces?;
+            for (i, (exchange, total)) in forces.into_iter().enumerate() {
+                p.external_force[i] = total;
+                self.impulse[i] += exchange * dt;
+            }
+            self.timing.coupling_s += t1.elapsed().as_secs_f64();
+            let t2 = Instant::now();
+            self.dem.step()?;
+            self.timing.dem_s += t2.elapsed().as_secs_f64();
+        }
+        // eps at the end of the interval, the sink distributed with the
+        // same weights.
+        let t3 = Instant::now();
+        let p = &self.dem.particles;
+        self.field = compute(
+            cfg.void_fraction,
+            self.gas.mesh(),
+            &p.position,
+            &p.radius,
+            cfg.eps_min,
+            &mut self.weights,
+            &mut self.offsets,
+        )?;
+        let len = self.gas.mesh().len();
+        let mut sink = [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
+        let mut particle_impulse = Vector3::zeros();
+        for i in 0..n {
+            let imp = self.impulse[i];
+            particle_impulse += imp;
+            for &(c, f) in &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
+                for a in 0..3 {
+                    sink[a][c as usize] -= f * imp[a];
+                }
+            }
+        }
+        let scale = 1.0 / (self.gas.mesh().cell_volume() * self.gas.config().dt);
+        for (src, snk) in self.gas.source.iter_mut().zip(&sink) {
+            for (s, v) in src.iter_mut().zip(snk) {
+                *s = v * scale;
+            }
+        }
+        self.gas.set_eps_next(&self.field.eps)?;
+        self.timing.coupling_s += t3.elapsed().as_secs_f64();
+        let t4 = Instant::now();
+        let gas_report = self.gas.step()?;
+        self.timing.gas_s += t4.elapsed().as_secs_f64();
+        self.intervals += 1;
+        Ok(IntervalReport {
+            particle_impulse,
+            gas_impulse: self.gas.source_impulse(),
+            clamped_volume: self.field.clamped_volume,
+            min_eps_unclamped: self.field.min_eps_unclamped,
+            gas: gas_report,
+        })
+    }
+
+    /// Run `n` intervals on a worker of the current rayon pool; the report
+    /// of the last.
+    pub fn run(&mut self, n: usize) -> Result<Option<IntervalReport>, CouplingError> {
+        rayon::scope(|_| {
+            let mut last = None;
+            for _ in 0..n {
+                last = Some(self.step()?);
+            }
+            Ok(last)
+        })
+    }
+}
