@@ -15,6 +15,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$bin" verify --all --json > "$tmp/verify.jsonl"
 "$bin" report "$tmp/verify.jsonl" --output "$gen/verify.md"
+target/release/examples/fluidization_plot "$gen/fluidization.png" < "$tmp/verify.jsonl"
 "$bin" verify hertz-normal-impact --sweep --json > "$tmp/sweep.jsonl"
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
 "$bin" verify wall-queries --sweep --json > "$tmp/walls.jsonl"

@@ -167,10 +167,14 @@ impl Coupling {
         let cfg = self.cfg;
         let (rho, mu) = (gas.config().density, gas.config().viscosity);
         let g = gas.config().gravity;
-        // Frozen per particle over the interval: eps and grad p from its
-        // cells at the start.
+        // Frozen per particle over the interval, as the gas is: eps and
+        // grad p from its cells, and the gas velocity at its position, at
+        // the start (a particle moves a few per cent of a cell in an
+        // interval: 50 steps of 4e-6 s at 1 m/s are 0.2 mm). The drag is
+        // recomputed every DEM step with the particle's velocity.
         let (w, off) = (&self.weights, &self.offsets);
-        let frozen: Vec<(f64, Vector3<f64>)> = (0..n)
+        let x0 = &self.dem.particles.position;
+        let frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)> = (0..n)
             .into_par_iter()
             .map(|i| {
                 let cells = &w[off[i] as usize..off[i + 1] as usize];
@@ -180,7 +184,7 @@ impl Coupling {
                     e += f * gas.eps()[c as usize];
                     gp += f * gas.pressure_gradient(c as usize);
                 }
-                (e, gp)
+                (e, gp, gas.velocity_at(&x0[i]))
             })
             .collect();
         self.impulse.iter_mut().for_each(|v| *v = Vector3::zeros());
@@ -195,31 +199,28 @@ impl Coupling {
                     expected: "constant within a coupling interval (remove particles between intervals)",
                 });
             }
-            let (x, v, r) = (&p.position, &p.velocity, &p.radius);
-            let gas = &self.gas;
-            // Per particle: (the exchange force, the total gas force).
-            type Pair = (Vector3<f64>, Vector3<f64>);
-            let forces: Result<Vec<Pair>, CouplingError> = (0..n)
-                .into_par_iter()
-                .map(|i| {
-                    let (eps, gp) = frozen[i];
+            let (v, r) = (&p.velocity, &p.radius);
+            let ext = &mut p.external_force;
+            let frozen = &frozen;
+            // In place, in parallel: each particle's total gas force into its
+            // external force, its exchange impulse into its accumulator.
+            ext.par_iter_mut()
+                .zip(self.impulse.par_iter_mut())
+                .enumerate()
+                .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
+                    let (eps, gp, u) = frozen[i];
                     let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
-                    let u = gas.velocity_at(&x[i]);
                     let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
-                    Ok(match cfg.model {
+                    let (exchange, total) = match cfg.model {
                         ModelForm::A => (drag, drag - gp * vol),
                         ModelForm::B => {
-                            let fb = model_b_particle_force(&drag, eps, vol, rho, &g);
-                            (drag / eps, fb)
+                            (drag / eps, model_b_particle_force(&drag, eps, vol, rho, &g))
                         }
-                    })
-                })
-                .collect();
-            let forces = forces?;
-            for (i, (exchange, total)) in forces.into_iter().enumerate() {
-                p.external_force[i] = total;
-                self.impulse[i] += exchange * dt;
-            }
+                    };
+                    *e = total;
+                    *imp += exchange * dt;
+                    Ok(())
+                })?;
             self.timing.coupling_s += t1.elapsed().as_secs_f64();
             let t2 = Instant::now();
             self.dem.step()?;

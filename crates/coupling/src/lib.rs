@@ -8,8 +8,9 @@
 //!   lower clamp whose excess volume is counted, never lost silently;
 //! - [`Coupling`]: one gas step per `interval` DEM steps; every DEM step the
 //!   drag `V k (u_g - v)` and the pressure force `-V grad p` (Model A; Model
-//!   B: the Model B drag and no separate buoyancy term beyond `-V grad p`)
-//!   from the frozen gas, and the time average of the drag impulses over the
+//!   B: the drag over eps and the buoyancy `-V rho_g g`) from the frozen gas
+//!   (u_g, eps and grad p at the particle at the start of the interval, the
+//!   drag recomputed with its velocity every step), and the time average of the drag impulses over the
 //!   interval given back to the gas as an explicit momentum source, so that
 //!   what the particles gained the gas lost, to round-off (the gas solver
 //!   reports what it applied, face by face); eps at the end of the interval

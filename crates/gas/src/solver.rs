@@ -252,6 +252,26 @@ impl Gas {
     pub fn boundaries(&self) -> &[Boundary; 6] {
         &self.bc
     }
+
+    /// Replace the condition on one side (an inlet's speeds ramped, say);
+    /// checked as at construction, and refused if it changes which sides
+    /// are periodic.
+    pub fn set_boundary(&mut self, side: Side, b: Boundary) -> Result<(), GasError> {
+        let mut bc = self.bc.clone();
+        let was_periodic = bc[side.index()] == Boundary::Periodic;
+        if was_periodic != (b == Boundary::Periodic) {
+            return Err(GasError::Boundary {
+                side: side.name(),
+                why: "a side cannot become or stop being periodic during a run".into(),
+            });
+        }
+        bc[side.index()] = b;
+        validate(&self.mesh, &bc)?;
+        self.bc = bc;
+        self.classify_faces();
+        self.apply_fixed_faces();
+        Ok(())
+    }
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.time

@@ -1,0 +1,266 @@
+//! Bad input, hard cases and invariants of the coupling.
+
+use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_coupling::*;
+use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_drag::{DragLaw, DragModel};
+use granflow_gas::{Boundary, Gas, GasConfig, Mesh, ModelForm, Side};
+use granflow_walls::WallSet;
+use nalgebra::Vector3;
+use proptest::prelude::*;
+
+const R: f64 = 1.5e-3;
+
+fn dem(p: Particles, dt: f64) -> Dem {
+    let cfg = DemConfig {
+        gravity: Vector3::new(0.0, 0.0, -9.81),
+        wall: WallMaterial::Rigid,
+        ..DemConfig::new(
+            dt,
+            3e-4,
+            Vector3::repeat(-0.01),
+            Vector3::new(0.034, 0.034, 0.058),
+            Material::from_shear_modulus(1e8, 0.25).unwrap(),
+        )
+    };
+    Dem::new(
+        p,
+        WallSet::new(),
+        ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap(),
+        cfg,
+    )
+    .unwrap()
+}
+
+/// A 4 x 4 x 8 mesh of 6 mm cells (2 diameters), inflow 0.5 m/s.
+fn gas(dt: f64) -> Gas {
+    let mesh = Mesh::new(
+        Vector3::zeros(),
+        Vector3::new(0.024, 0.024, 0.048),
+        [4, 4, 8],
+    )
+    .unwrap();
+    let bc = [
+        Boundary::Slip,
+        Boundary::Slip,
+        Boundary::Slip,
+        Boundary::Slip,
+        Boundary::inlet_uniform(
+            &mesh,
+            Side {
+                axis: 2,
+                high: false,
+            },
+            0.5,
+        ),
+        Boundary::Outlet { pressure: 0.0 },
+    ];
+    let mut c = GasConfig::air_75c(dt);
+    c.gravity = Vector3::new(0.0, 0.0, -9.81);
+    c.pressure_tolerance = 1e-11;
+    c.divergence_tolerance = 1e-12;
+    Gas::new(mesh, bc, c).unwrap()
+}
+
+fn cfg(interval: usize, vf: VoidFraction) -> CouplingConfig {
+    CouplingConfig {
+        drag: DragModel::new(DragLaw::Gidaspow),
+        model: ModelForm::A,
+        void_fraction: vf,
+        eps_min: 0.35,
+        interval,
+    }
+}
+
+fn one(x: Vector3<f64>) -> Particles {
+    let mut p = Particles::new();
+    p.push(x, R, 1500.0).unwrap();
+    p
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let x = Vector3::new(0.012, 0.012, 0.02);
+    // 100 DEM steps of 2e-6 s are not a gas step of 1e-4 s.
+    assert!(matches!(
+        Coupling::new(
+            dem(one(x), 2e-6),
+            gas(1e-4),
+            cfg(100, VoidFraction::Divided)
+        ),
+        Err(CouplingError::InvalidParameter {
+            name: "interval",
+            ..
+        })
+    ));
+    let mut c = cfg(50, VoidFraction::Divided);
+    c.eps_min = 1.5;
+    assert!(matches!(
+        Coupling::new(dem(one(x), 2e-6), gas(1e-4), c),
+        Err(CouplingError::InvalidParameter {
+            name: "eps_min",
+            ..
+        })
+    ));
+    // A particle outside the gas mesh (inside the DEM domain).
+    assert!(matches!(
+        Coupling::new(
+            dem(one(Vector3::new(0.03, 0.012, 0.02)), 2e-6),
+            gas(1e-4),
+            cfg(50, VoidFraction::Centre)
+        ),
+        Err(CouplingError::OutsideMesh { index: 0, .. })
+    ));
+    assert!(matches!(
+        "kernel".parse::<VoidFraction>(),
+        Err(CouplingError::UnknownModel { .. })
+    ));
+    assert_eq!(
+        "divided".parse::<VoidFraction>().unwrap(),
+        VoidFraction::Divided
+    );
+    let mut c = cfg(50, VoidFraction::Divided);
+    c.model = ModelForm::B;
+    assert!(Coupling::new(dem(one(x), 2e-6), gas(1e-4), c).is_err());
+}
+
+#[test]
+fn a_particle_at_a_cell_corner_is_shared_by_eight_cells() {
+    // The corner of four cells in x-y and two in z, at (12, 12, 18) mm.
+    let x = Vector3::new(0.012, 0.012, 0.018);
+    let vp = 4.0 / 3.0 * std::f64::consts::PI * R.powi(3);
+    let c = Coupling::new(dem(one(x), 2e-6), gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    let m = c.gas.mesh();
+    let vc = m.cell_volume();
+    let eps = &c.void_fraction().eps;
+    for (i, j, k) in [
+        (1, 1, 2),
+        (2, 1, 2),
+        (1, 2, 2),
+        (2, 2, 2),
+        (1, 1, 3),
+        (2, 1, 3),
+        (1, 2, 3),
+        (2, 2, 3),
+    ] {
+        let share = (1.0 - eps[m.idx(i, j, k)]) * vc / vp;
+        assert!((share - 0.125).abs() < 1e-12, "cell {i} {j} {k}: {share}");
+    }
+    // The centre method puts it all in one.
+    let c = Coupling::new(dem(one(x), 2e-6), gas(1e-4), cfg(50, VoidFraction::Centre)).unwrap();
+    let full = c.void_fraction().eps.iter().filter(|&&e| e < 1.0).count();
+    assert_eq!(full, 1);
+}
+
+#[test]
+fn the_clamp_counts_what_it_cannot_represent() {
+    // 40 particles in one 6 mm cell (more than it can hold: they overlap,
+    // which the DEM is not asked to check here).
+    let mut p = Particles::new();
+    for k in 0..40 {
+        let t = k as f64 / 40.0;
+        p.push(
+            Vector3::new(
+                0.0085 + 0.0005 * (7.0 * t).sin(),
+                0.0085 + 0.0005 * (5.0 * t).cos(),
+                0.0085 + 0.001 * t,
+            ),
+            R,
+            1500.0,
+        )
+        .unwrap();
+    }
+    let c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, VoidFraction::Centre)).unwrap();
+    let f = c.void_fraction();
+    let m = c.gas.mesh();
+    let vp = 40.0 * 4.0 / 3.0 * std::f64::consts::PI * R.powi(3);
+    let solid: f64 = m
+        .interior_cells()
+        .map(|k| (1.0 - f.eps[k]) * m.cell_volume())
+        .sum();
+    assert!(f.min_eps_unclamped < 0.35);
+    assert!(
+        (solid + f.clamped_volume - vp).abs() < 1e-15,
+        "{solid} + {} vs {vp}",
+        f.clamped_volume
+    );
+}
+
+#[test]
+fn a_particle_leaving_the_mesh_is_an_error() {
+    let mut p = one(Vector3::new(0.012, 0.012, 0.046));
+    p.velocity[0] = Vector3::new(0.0, 0.0, 5.0);
+    let mut c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    let e = c.run(20).unwrap_err();
+    assert!(
+        matches!(e, CouplingError::OutsideMesh { index: 0, .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn interval_changed_mid_run_and_an_empty_cell_beside_a_full_one() {
+    // A column of touching particles in one cell column (cells 2 diameters:
+    // 8 per cell, eps 0.476) beside empty cells; 10 intervals of 50, then of
+    // 25 DEM steps: the momentum balance holds in both.
+    let mut p = Particles::new();
+    for k in 0..16 {
+        for j in 0..2 {
+            for i in 0..2 {
+                p.push(
+                    Vector3::new(
+                        0.0075 + 0.003 * i as f64,
+                        0.0075 + 0.003 * j as f64,
+                        0.0015 + 0.003 * k as f64,
+                    ),
+                    R,
+                    1500.0,
+                )
+                .unwrap();
+            }
+        }
+    }
+    let mut c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    let check = |r: &IntervalReport| {
+        let m = (r.particle_impulse + r.gas_impulse).norm() / r.particle_impulse.norm();
+        assert!(m < 1e-12, "mismatch {m}");
+    };
+    for _ in 0..10 {
+        check(&c.step().unwrap());
+    }
+    c.set_interval(25).unwrap();
+    assert!((c.gas.config().dt - 5e-5).abs() < 1e-18);
+    for _ in 0..10 {
+        check(&c.step().unwrap());
+    }
+    assert!(c.set_interval(0).is_err());
+    let t = c.timing();
+    assert!(t.dem_s > 0.0 && t.gas_s > 0.0 && t.coupling_s > 0.0);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Any particles anywhere in the mesh: the solids volume of the cells
+    /// plus what the clamp counted is the particles' volume, to round-off,
+    /// for both methods.
+    #[test]
+    fn particle_volume_is_conserved(seed in 0u64..10_000, n in 1usize..60, centre in proptest::bool::ANY) {
+        let mut x = seed.wrapping_add(3);
+        let mut rnd = || {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p = Particles::new();
+        for _ in 0..n {
+            p.push(Vector3::new(0.024 * rnd(), 0.024 * rnd(), 0.048 * rnd()), R, 1500.0).unwrap();
+        }
+        let vf = if centre { VoidFraction::Centre } else { VoidFraction::Divided };
+        let c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, vf)).unwrap();
+        let f = c.void_fraction();
+        let m = c.gas.mesh();
+        let solid: f64 = m.interior_cells().map(|k| (1.0 - f.eps[k]) * m.cell_volume()).sum();
+        let vp = n as f64 * 4.0 / 3.0 * std::f64::consts::PI * R.powi(3);
+        prop_assert!((solid + f.clamped_volume - vp).abs() < 1e-12 * vp, "{} vs {}", solid + f.clamped_volume, vp);
+    }
+}

@@ -1,0 +1,154 @@
+//! A bubbling fluidized bed: `N` of the paper's particles (10,000 by
+//! default) poured into a 0.108 x 0.108 m box and fluidized with air at
+//! 75 C at 2.5 u_mf (Wen-Yu: 2.8 m/s), Gidaspow drag, Model A, divided void
+//! fraction, cells of 2 diameters, DEM step 4e-6 s, gas step 2e-4 s, for
+//! `SECONDS` of simulated time (2 by default). Prints the bed height, the
+//! pressure drop over the weight every 0.1 s, and at the end the time split
+//! between DEM, coupling and gas.
+//!
+//! `cargo run --release --example bubbling_bed -- [N] [SECONDS]`
+
+use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
+use granflow_dem::fill::random_fill;
+use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_drag::correlations::{Suspension, minimum_fluidization_wen_yu};
+use granflow_drag::{DragLaw, DragModel};
+use granflow_gas::{Boundary, Gas, GasConfig, Mesh, ModelForm, Side};
+use granflow_walls::{Primitive, Wall, WallSet};
+use nalgebra::Vector3;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10_000);
+    let seconds: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2.0);
+    let (r, rho_p) = (1.5e-3, 1500.0);
+    let (w, l, h) = (0.108, 0.3, 0.006);
+    let mut walls = WallSet::new();
+    for (point, normal) in [
+        (Vector3::zeros(), Vector3::z()),
+        (Vector3::new(0.0, 0.0, l), -Vector3::z()),
+        (Vector3::zeros(), Vector3::x()),
+        (Vector3::new(w, 0.0, 0.0), -Vector3::x()),
+        (Vector3::zeros(), Vector3::y()),
+        (Vector3::new(0.0, w, 0.0), -Vector3::y()),
+    ] {
+        walls.push(Wall::primitive(Primitive::Plane { point, normal })?);
+    }
+    let vp = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+    let fill_h = n as f64 * vp / (0.25 * w * w);
+    let mut p = Particles::new();
+    random_fill(
+        &mut p,
+        &walls,
+        Vector3::repeat(r),
+        Vector3::new(w - r, w - r, fill_h.min(l - 0.01)),
+        n,
+        |_| r,
+        rho_p,
+        1e-4,
+        23,
+    )?;
+    let dem_dt = 4e-6;
+    let interval = 50;
+    let mut dcfg = DemConfig::new(
+        dem_dt,
+        3e-4,
+        Vector3::repeat(-1e-3),
+        Vector3::new(w, w, l) + Vector3::repeat(1e-3),
+        Material::from_shear_modulus(1e8, 0.25)?,
+    );
+    dcfg.gravity = Vector3::new(0.0, 0.0, -9.81);
+    dcfg.wall = WallMaterial::Rigid;
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1))?;
+    let mut dem = Dem::new(p, walls, model, dcfg)?;
+    println!("pouring {n} particles ...");
+    dem.run((((2.0 * fill_h / 9.81).sqrt() + 0.08) / dem_dt) as usize)?;
+    let mut gcfg = GasConfig::air_75c(dem_dt * interval as f64);
+    gcfg.gravity = Vector3::new(0.0, 0.0, -9.81);
+    gcfg.max_substeps = 4;
+    gcfg.pressure_tolerance = 1e-8;
+    gcfg.divergence_tolerance = 1e-9;
+    let s = Suspension {
+        diameter: 2.0 * r,
+        particle_density: rho_p,
+        gas_density: gcfg.density,
+        viscosity: gcfg.viscosity,
+        gravity: 9.81,
+    };
+    let u = 2.5 * minimum_fluidization_wen_yu(&s)?;
+    let nc = (w / h).round() as usize;
+    let mesh = Mesh::new(
+        Vector3::zeros(),
+        Vector3::new(w, w, l),
+        [nc, nc, (l / h) as usize],
+    )?;
+    let bc = [
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::inlet_uniform(
+            &mesh,
+            Side {
+                axis: 2,
+                high: false,
+            },
+            u,
+        ),
+        Boundary::Outlet { pressure: 0.0 },
+    ];
+    let gas = Gas::new(mesh, bc, gcfg)?;
+    let cfg = CouplingConfig {
+        drag: DragModel::new(DragLaw::Gidaspow),
+        model: ModelForm::A,
+        void_fraction: VoidFraction::Divided,
+        eps_min: 0.3,
+        interval,
+    };
+    let mut c = Coupling::new(dem, gas, cfg)?;
+    let weight = n as f64 * vp * (rho_p - gcfg.density) * 9.81 / (w * w);
+    println!(
+        "fluidizing at {u:.3} m/s (2.5 u_mf Wen-Yu), {} gas cells",
+        c.gas.cells().len()
+    );
+    println!(
+        "{:>6} {:>10} {:>14} {:>9}",
+        "t_s", "bed_top_m", "dp_over_weight", "clamped"
+    );
+    let per_report = (0.1 / gcfg.dt).round() as usize;
+    let reports = (seconds / 0.1).round() as usize;
+    let wall = std::time::Instant::now();
+    for k in 1..=reports {
+        let last = c.run(per_report)?.expect("ran");
+        let m = c.gas.mesh();
+        let mut p0 = 0.0;
+        for j in 0..nc as isize {
+            for i in 0..nc as isize {
+                p0 += 1.5 * c.gas.p[m.idx(i, j, 0)] - 0.5 * c.gas.p[m.idx(i, j, 1)];
+            }
+        }
+        let dp = p0 / (nc * nc) as f64 - gcfg.density * 9.81 * l;
+        let mut z: Vec<f64> = c.dem.particles.position.iter().map(|x| x.z).collect();
+        z.sort_by(f64::total_cmp);
+        let top = z[(0.95 * z.len() as f64) as usize];
+        println!(
+            "{:>6.2} {:>10.4} {:>14.3} {:>9.2e}",
+            k as f64 * 0.1,
+            top,
+            dp / weight,
+            last.clamped_volume
+        );
+    }
+    let t = c.timing();
+    let total = wall.elapsed().as_secs_f64();
+    println!(
+        "time split: DEM {:.1} s, coupling {:.1} s ({:.1} % of DEM), gas {:.1} s; total {total:.1} s for {seconds} s simulated ({:.3e} particle-steps/s)",
+        t.dem_s,
+        t.coupling_s,
+        100.0 * t.coupling_s / t.dem_s,
+        t.gas_s,
+        n as f64 * seconds / dem_dt / total
+    );
+    Ok(())
+}
