@@ -276,19 +276,91 @@ fn poiseuille_quantity(n: usize, tol: f64) -> Quantity {
     .param("steps", steps)
 }
 
+/// Hagen-Poiseuille flow in a pipe of radius 5 mm whose wall is a
+/// `granflow-walls` cylinder, stair-stepped into a mesh of `n x n` cells
+/// across (periodic along the axis, one cell long), driven by a body force:
+/// the flow rate against `pi G R^4 / (8 mu)`. The stair-step error of the
+/// blocking, measured.
+fn run_pipe(n: usize) -> (f64, usize) {
+    use granflow_walls::{End, Frame, Primitive, Side as WallSide, Wall, WallSet};
+    let r = 0.005;
+    let span = 2.0 * r;
+    let h = span / n as f64;
+    let mut mesh =
+        Mesh::new(Vector3::new(-r, -r, 0.0), Vector3::new(r, r, h), [n, n, 1]).expect("mesh");
+    let mut walls = WallSet::new();
+    walls.push(
+        Wall::primitive(Primitive::Cylinder {
+            frame: Frame::new(Vector3::new(0.0, 0.0, -1.0), Vector3::z()).expect("frame"),
+            radius: r,
+            length: 2.0,
+            side: WallSide::Inside,
+            ends: [End::Free; 2],
+        })
+        .expect("cylinder"),
+    );
+    let blocked = mesh.block_walls(&walls, 8);
+    let bc = [
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::wall(),
+        Boundary::Periodic,
+        Boundary::Periodic,
+    ];
+    let mut cfg = air(1.0);
+    let nu = cfg.viscosity / cfg.density;
+    cfg.dt = 0.2 * h * h / nu;
+    let u_max = 0.05;
+    let g = 4.0 * cfg.viscosity * u_max / (r * r);
+    cfg.gravity = Vector3::new(0.0, 0.0, g / cfg.density);
+    let mut gas = Gas::new(mesh, bc, cfg).expect("valid");
+    let steps = (1.5 * r * r / nu / cfg.dt).ceil() as usize;
+    gas.run(steps).expect("stable");
+    let m = gas.mesh();
+    let q: f64 = gas.cells().iter().map(|&c| gas.u[2][c] * h * h).sum();
+    let exact = std::f64::consts::PI * g * r.powi(4) / (8.0 * cfg.viscosity);
+    let _ = m;
+    ((q - exact) / exact, blocked)
+}
+
+fn pipe_quantity(n: usize, tol: f64) -> Quantity {
+    let ((err, blocked), wall) = timed(|| run_pipe(n));
+    Quantity::absolute(
+        "poiseuille",
+        format!("pipe_stair_step_flow_rate_error/n{n}"),
+        0.0,
+        err.abs(),
+        tol,
+        wall,
+    )
+    .param("cells_across", n)
+    .param("blocked_cells", blocked)
+    .param("signed_error", err)
+}
+
 fn poiseuille(_: &Options) -> Vec<Quantity> {
     // The wall ghost u_g = -u_0 puts the no-slip wall at the face to second
     // order: the error is (h/H)^2 of u_max (9.77e-4 at 32 cells, falling 4x
     // per halving in the sweep); 2e-3 leaves room for the steady-state
     // residual (e^-20).
-    vec![poiseuille_quantity(32, 2e-3)]
+    let mut out = vec![poiseuille_quantity(32, 2e-3)];
+    // The stair-stepped pipe: the open area differs from the circle's by
+    // up to a cell width around the rim, and the no-slip wall sits on the
+    // steps, so the error falls like 1/n (sweep: 19 %, 10.0 %, 6.5 % at 10,
+    // 20, 40 cells across): 12 % at 20 cells is a bound on what blocking
+    // costs, not an accuracy claim; cut cells would remove it.
+    out.push(pipe_quantity(20, 0.12));
+    out
 }
 
 fn poiseuille_sweep(_: &Options) -> Vec<Quantity> {
-    [8, 16, 32, 64]
+    let mut out: Vec<Quantity> = [8, 16, 32, 64]
         .into_iter()
         .map(|n| poiseuille_quantity(n, 1.0))
-        .collect()
+        .collect();
+    out.extend([10, 20, 40].into_iter().map(|n| pipe_quantity(n, 1.0)));
+    out
 }
 
 /// A column of 0.3 m (60 cells, slip sides) with a fixed bed of eps = 0.4
