@@ -174,7 +174,7 @@ impl Coupling {
         // recomputed every DEM step with the particle's velocity.
         let (w, off) = (&self.weights, &self.offsets);
         let x0 = &self.dem.particles.position;
-        let frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)> = (0..n)
+        let mut frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)> = (0..n)
             .into_par_iter()
             .map(|i| {
                 let cells = &w[off[i] as usize..off[i + 1] as usize];
@@ -201,14 +201,14 @@ impl Coupling {
             }
             let (v, r) = (&p.velocity, &p.radius);
             let ext = &mut p.external_force;
-            let frozen = &frozen;
+            let frozen_ref = &frozen;
             // In place, in parallel: each particle's total gas force into its
             // external force, its exchange impulse into its accumulator.
             ext.par_iter_mut()
                 .zip(self.impulse.par_iter_mut())
                 .enumerate()
                 .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
-                    let (eps, gp, u) = frozen[i];
+                    let (eps, gp, u) = frozen_ref[i];
                     let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
                     let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
                     let (exchange, total) = match cfg.model {
@@ -225,6 +225,12 @@ impl Coupling {
             let t2 = Instant::now();
             self.dem.step()?;
             self.timing.dem_s += t2.elapsed().as_secs_f64();
+            // The engine re-sorted the particles in memory: the per-particle
+            // state of the interval follows them.
+            if let Some(order) = self.dem.last_order() {
+                frozen = order.iter().map(|&o| frozen[o]).collect();
+                self.impulse = order.iter().map(|&o| self.impulse[o]).collect();
+            }
         }
         // eps at the end of the interval, the sink distributed with the
         // same weights.

@@ -264,3 +264,72 @@ proptest! {
         prop_assert!((solid + f.clamped_volume - vp).abs() < 1e-12 * vp, "{} vs {}", solid + f.clamped_volume, vp);
     }
 }
+
+#[test]
+fn memory_resorts_inside_an_interval_keep_each_particle_its_gas() {
+    // Particles with a re-sort at every pair-list rebuild (a tiny
+    // skin rebuilds every step): the run must match the one that never
+    // re-sorts, particle by particle (by id), to round-off.
+    let run = |sort_every: u32| {
+        // 4 particles alone (eps ~1) pushed first, above a touching cluster of
+        // 8 in one cell (eps there 0.6): the first re-sort moves the cluster
+        // to the front, and their drag differs several times, so a particle
+        // given another's gas state would move differently.
+        let mut p = Particles::new();
+        for k in 0..4 {
+            p.push(
+                Vector3::new(0.004 + 0.005 * k as f64, 0.019, 0.035 - 0.004 * k as f64),
+                R,
+                1500.0,
+            )
+            .unwrap();
+        }
+        for k in 0..8 {
+            let (i, j, l) = (k % 2, (k / 2) % 2, k / 4);
+            p.push(
+                Vector3::new(
+                    0.0075 + 0.003 * i as f64,
+                    0.0075 + 0.003 * j as f64,
+                    0.0195 + 0.003 * l as f64,
+                ),
+                R,
+                1500.0,
+            )
+            .unwrap();
+        }
+        let d = dem(p, 2e-6);
+        let mut c = *d.config();
+        c.sort_every = sort_every;
+        c.skin = 1e-9;
+        let d = Dem::new(
+            d.particles.clone(),
+            WallSet::new(),
+            ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap(),
+            c,
+        )
+        .unwrap();
+        let mut cp = Coupling::new(d, gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+        for _ in 0..6 {
+            let r = cp.step().unwrap();
+            let m = (r.particle_impulse + r.gas_impulse).norm() / r.particle_impulse.norm();
+            assert!(m < 1e-12, "mismatch {m}");
+        }
+        let mut x: Vec<(u64, Vector3<f64>)> = cp
+            .dem
+            .particles
+            .id
+            .iter()
+            .copied()
+            .zip(cp.dem.particles.position.iter().copied())
+            .collect();
+        x.sort_by_key(|e| e.0);
+        (x, cp.dem.stats().sorts)
+    };
+    let (a, sa) = run(0);
+    let (b, sb) = run(1);
+    assert_eq!(sa, 0);
+    assert!(sb > 100, "sorts {sb}");
+    for (p, q) in a.iter().zip(&b) {
+        assert!((p.1 - q.1).norm() < 1e-12, "{:?} vs {:?}", p.1, q.1);
+    }
+}

@@ -126,6 +126,7 @@ pub struct Dem {
     w_pred: Vec<Vector3<f64>>,
     stats: Stats,
     time: f64,
+    last_order: Option<Vec<usize>>,
 }
 
 fn pair_props(e: f64, g: f64, ra: f64, rb: f64, ma: f64, mb: f64) -> PairProperties {
@@ -195,6 +196,7 @@ impl Dem {
             w_pred: vec![Vector3::zeros(); n],
             stats: Stats::default(),
             time: 0.0,
+            last_order: None,
         };
         dem.check_bounds()?;
         dem.rebuild();
@@ -371,7 +373,15 @@ impl Dem {
         Ok(())
     }
 
+    /// If the last step (or [`Dem::reorder`]) re-ordered or removed
+    /// particles, the order it applied (`order[new] = old`), so that a
+    /// caller keeping per-particle state can follow it.
+    pub fn last_order(&self) -> Option<&[usize]> {
+        self.last_order.as_deref()
+    }
+
     fn reorder_unchecked(&mut self, order: &[usize]) {
+        self.last_order = Some(order.to_vec());
         let n_old = self.particles.len();
         let mut new_of = vec![u32::MAX; n_old];
         for (new, &old) in order.iter().enumerate() {
@@ -482,6 +492,7 @@ impl Dem {
 
     /// Advance one step.
     pub fn step(&mut self) -> Result<(), DemError> {
+        self.last_order = None;
         let dt = self.cfg.dt;
         let h = 0.5 * dt;
         {
