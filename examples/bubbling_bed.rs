@@ -36,7 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         walls.push(Wall::primitive(Primitive::Plane { point, normal })?);
     }
     let vp = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-    let fill_h = n as f64 * vp / (0.25 * w * w);
+    let fill_h = (n as f64 * vp / (0.25 * w * w)).max(0.02);
     let mut p = Particles::new();
     random_fill(
         &mut p,
