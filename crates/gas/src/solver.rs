@@ -1194,24 +1194,34 @@ impl Gas {
     }
 
     /// Pressure gradient at a cell centre: the mean of the face gradients
-    /// on its two sides per axis (a closed face counts as zero gradient).
+    /// on its two sides per axis, or the one open face's where the other is
+    /// closed (a wall, an inlet, a blocked cell: there the gradient is not
+    /// zero, it is the one the open side shows); at an outlet face the
+    /// gradient to the outlet pressure half a cell away.
     pub fn pressure_gradient(&self, c: usize) -> Vector3<f64> {
         let s = self.mesh.stride();
         let h = self.mesh.h();
+        let n = self.mesh.n();
+        let x = self.mesh.coords(c);
         let mut g = Vector3::zeros();
         for a in 0..3 {
-            let lo = if self.unknown[a][c] {
-                (self.p[c] - self.p[c - s[a]]) / h[a]
-            } else {
-                0.0
-            };
             let up = c + s[a];
-            let hi = if self.unknown[a][up] {
-                (self.p[up] - self.p[c]) / h[a]
-            } else {
-                0.0
+            let lo = self.unknown[a][c].then(|| match (&self.bc[2 * a], x[a]) {
+                (Boundary::Outlet { pressure }, 0) => (self.p[c] - pressure) / (0.5 * h[a]),
+                _ => (self.p[c] - self.p[c - s[a]]) / h[a],
+            });
+            let hi = self.unknown[a][up].then(|| match &self.bc[2 * a + 1] {
+                Boundary::Outlet { pressure } if x[a] as usize == n[a] - 1 => {
+                    (pressure - self.p[c]) / (0.5 * h[a])
+                }
+                _ => (self.p[up] - self.p[c]) / h[a],
+            });
+            g[a] = match (lo, hi) {
+                (Some(l), Some(u)) => 0.5 * (l + u),
+                (Some(l), None) => l,
+                (None, Some(u)) => u,
+                (None, None) => 0.0,
             };
-            g[a] = 0.5 * (lo + hi);
         }
         g
     }
