@@ -192,13 +192,6 @@ impl Coupling {
         for _ in 0..cfg.interval {
             let t1 = Instant::now();
             let p = &mut self.dem.particles;
-            if p.len() != n {
-                return Err(CouplingError::InvalidParameter {
-                    name: "particle count",
-                    value: p.len() as f64,
-                    expected: "constant within a coupling interval (remove particles between intervals)",
-                });
-            }
             let (v, r) = (&p.velocity, &p.radius);
             let ext = &mut p.external_force;
             let frozen_ref = &frozen;
@@ -225,6 +218,13 @@ impl Coupling {
             let t2 = Instant::now();
             self.dem.step()?;
             self.timing.dem_s += t2.elapsed().as_secs_f64();
+            if self.dem.particles.len() != n {
+                return Err(CouplingError::InvalidParameter {
+                    name: "particle count",
+                    value: self.dem.particles.len() as f64,
+                    expected: "constant in a coupled run (the engine removed particles: use Leaving::Error)",
+                });
+            }
             // The engine re-sorted the particles in memory: the per-particle
             // state of the interval follows them.
             if let Some(order) = self.dem.last_order() {

@@ -333,3 +333,38 @@ fn memory_resorts_inside_an_interval_keep_each_particle_its_gas() {
         assert!((p.1 - q.1).norm() < 1e-12, "{:?} vs {:?}", p.1, q.1);
     }
 }
+
+#[test]
+fn particles_removed_by_the_engine_are_an_error_not_a_panic() {
+    // The DEM domain ends below the gas mesh's top, and removes leavers: the
+    // coupling refuses the changed count instead of indexing past it.
+    let mut p = one(Vector3::new(0.012, 0.012, 0.02));
+    p.velocity[0] = Vector3::new(0.0, 0.0, 4.0);
+    let mut c = DemConfig::new(
+        2e-6,
+        3e-4,
+        Vector3::zeros(),
+        Vector3::new(0.024, 0.024, 0.022),
+        Material::from_shear_modulus(1e8, 0.25).unwrap(),
+    );
+    c.leaving = granflow_dem::Leaving::Remove;
+    let d = Dem::new(
+        p,
+        WallSet::new(),
+        ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap(),
+        c,
+    )
+    .unwrap();
+    let mut cp = Coupling::new(d, gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    let e = cp.run(10).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            CouplingError::InvalidParameter {
+                name: "particle count",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
