@@ -121,7 +121,9 @@ fn vertex(y0: f64, y1: f64, y2: f64) -> f64 {
     }
 }
 
-fn peak(samples: &[f64]) -> f64 {
+/// The largest of `samples`, refined by the vertex of the parabola through
+/// it and its two neighbours (the sample itself at either end).
+pub fn peak(samples: &[f64]) -> f64 {
     let (k, &y) = samples
         .iter()
         .enumerate()

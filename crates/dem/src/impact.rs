@@ -9,7 +9,7 @@
 //! interpolation, the normal restitution of the centres' relative velocity.
 //! Only [`Scheme::Predicted`] exists in the engine (the other is refused).
 
-use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target};
+use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target, peak};
 use granflow_contact::{ContactModel, WallMaterial};
 use granflow_walls::{Primitive, Wall, WallSet};
 use nalgebra::Vector3;
@@ -17,27 +17,6 @@ use nalgebra::Vector3;
 use crate::engine::{Dem, DemConfig};
 use crate::error::DemError;
 use crate::particles::Particles;
-
-fn vertex(y0: f64, y1: f64, y2: f64) -> f64 {
-    let d = y2 - 2.0 * y1 + y0;
-    if d < 0.0 {
-        y1 - (y2 - y0).powi(2) / (8.0 * d)
-    } else {
-        y1
-    }
-}
-
-fn peak(samples: &[f64]) -> f64 {
-    let (k, &y) = samples
-        .iter()
-        .enumerate()
-        .fold((0, &f64::MIN), |acc, s| if s.1 > acc.1 { s } else { acc });
-    if k == 0 || k + 1 >= samples.len() {
-        y
-    } else {
-        vertex(samples[k - 1], y, samples[k + 1])
-    }
-}
 
 /// Run the impact `s` to separation through the engine.
 ///
