@@ -2,7 +2,7 @@
 # granflow vs OpenFOAM's icoFoam on the lid-driven cavity (Re = 1000 by
 # default) on the same N x N mesh (one cell deep), same step and end time,
 # in one run: wall time of both and the largest centre-line error of both
-# against Ghia, Ghia & Shin (1982) (tests/data/ghia_1982.csv), in units of
+# against Ghia, Ghia & Shin (1982) (crates/verify/data/ghia_1982.csv), in units of
 # the lid speed. granflow runs to its steady state (velocity change below
 # 1e-5 per unit time) and icoFoam to the same time with the same step.
 # icoFoam: PISO (2 correctors), Gauss linear (central) convection, Euler in
@@ -94,7 +94,7 @@ start=$(date +%s.%N)
 (cd "$work" && icoFoam > log.icoFoam 2>&1)
 end=$(date +%s.%N)
 last=$(cd "$work" && ls -d [0-9]* | sort -g | tail -1)
-python3 - "$work/$last/U" "$n" "$re" "$(python3 -c "print($end - $start)")" tests/data/ghia_1982.csv <<'PY'
+python3 - "$work/$last/U" "$n" "$re" "$(python3 -c "print($end - $start)")" crates/verify/data/ghia_1982.csv <<'PY'
 import sys, re
 path, n, Re, wall, ghia = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
 txt = open(path).read()

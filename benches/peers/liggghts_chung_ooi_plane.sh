@@ -4,14 +4,14 @@
 # v_n 0.2 m/s spinning at 0.5-21 rad/s) in LIGGGHTS 3.8 (Hertz, tangential
 # history; the plane a second type of E = 1e20 Pa). Each run starts 1e-7 m
 # above the plane at dt = t_c / 800 (printed in the table). Writes
-# tests/data/liggghts_chung_ooi_plane.csv for `granflow verify chung-ooi-2011`.
+# crates/verify/data/liggghts_chung_ooi_plane.csv for `granflow verify chung-ooi-2011`.
 # Not part of CI; needs `apt-get install liggghts`.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-out=tests/data/liggghts_chung_ooi_plane.csv
+out=crates/verify/data/liggghts_chung_ooi_plane.csv
 run() { # test label E nu rho R e mu vx vz wy
   local test=$1 label=$2 E=$3 nu=$4 rho=$5 R=$6 e=$7 mu=$8 vx=$9 vz=${10} wy=${11}
   local dt

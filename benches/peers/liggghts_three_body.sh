@@ -7,7 +7,7 @@
 # when it began) and the dropped particle's velocity after 400 steps over v,
 # from both engines. Not part of CI; needs `apt-get install liggghts`.
 #
-#   bash benches/peers/liggghts_three_body.sh > tests/data/liggghts_three_body.csv
+#   bash benches/peers/liggghts_three_body.sh > crates/verify/data/liggghts_three_body.csv
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)" >&2; exit 1; }

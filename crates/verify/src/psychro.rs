@@ -18,11 +18,11 @@ use granflow_psychro::*;
 
 use super::{Case, Options, Quantity, csv, timed};
 
-const ORACLE: &str = include_str!("../../crates/psychro/tests/data/psychro_oracle.csv");
-const AIR: &str = include_str!("../../crates/psychro/tests/data/coolprop_air.csv");
-const VAPOUR: &str = include_str!("../../crates/psychro/tests/data/coolprop_vapour.csv");
-const LIQUID: &str = include_str!("../../crates/psychro/tests/data/coolprop_liquid.csv");
-const LUMPED: &str = include_str!("../../crates/psychro/tests/data/lumped_air_298K.csv");
+const ORACLE: &str = include_str!("../../psychro/tests/data/psychro_oracle.csv");
+const AIR: &str = include_str!("../../psychro/tests/data/coolprop_air.csv");
+const VAPOUR: &str = include_str!("../../psychro/tests/data/coolprop_vapour.csv");
+const LIQUID: &str = include_str!("../../psychro/tests/data/coolprop_liquid.csv");
+const LUMPED: &str = include_str!("../../psychro/tests/data/lumped_air_298K.csv");
 
 pub fn cases() -> Vec<Case> {
     vec![

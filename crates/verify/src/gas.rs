@@ -3,7 +3,7 @@
 //! - `poiseuille`: plane channel flow driven by a body force against the
 //!   parabola (`--sweep`: order of accuracy and cost);
 //! - `lid-driven-cavity`: Re = 100 and 1000 against the centre-line
-//!   velocities of Ghia, Ghia & Shin (1982) (`tests/data/ghia_1982.csv`), as
+//!   velocities of Ghia, Ghia & Shin (1982) (`crates/verify/data/ghia_1982.csv`), as
 //!   a 2-D slab (one cell in z, slip sides) of the 3-D solver;
 //! - `packed-bed-ergun`: a fixed bed at eps = 0.4 with the Ergun drag sink,
 //!   pressure gradient against Ergun (1952) at three velocities;
@@ -55,7 +55,7 @@ pub fn cases() -> Vec<Case> {
     ]
 }
 
-const GHIA: &str = include_str!("../../tests/data/ghia_1982.csv");
+const GHIA: &str = include_str!("../data/ghia_1982.csv");
 
 /// (line, coordinate, value at Re 100, value at Re 1000).
 fn ghia() -> Vec<(char, f64, f64, f64)> {

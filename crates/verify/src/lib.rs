@@ -1,3 +1,5 @@
+//! # granflow-verify
+//!
 //! Verification cases: each compares a computed quantity with a reference
 //! that no one here wrote (an analytic solution, a published table, a
 //! conservation law) and reports the error with the cost.
@@ -180,7 +182,7 @@ pub fn find(name: &str) -> Option<Case> {
 
 /// Rows of a CSV file with a header line: (header, rows of numbers; an
 /// empty field is NaN).
-pub(crate) fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+pub fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
@@ -199,7 +201,7 @@ pub(crate) fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
 }
 
 /// Time a closure: its result and the seconds it took.
-pub(crate) fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+pub fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let t = Instant::now();
     let r = f();
     (r, t.elapsed().as_secs_f64())

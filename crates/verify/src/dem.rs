@@ -579,10 +579,10 @@ pub fn three_body_drop(v: f64, phase: f64, spec: ContactSpec, wall: WallMaterial
     }
 }
 
-const LIGGGHTS_THREE_BODY: &str = include_str!("../../tests/data/liggghts_three_body.csv");
+const LIGGGHTS_THREE_BODY: &str = include_str!("../data/liggghts_three_body.csv");
 
 /// `restitution-in-bed`: the three-body drop against LIGGGHTS 3.8
-/// (`tests/data/liggghts_three_body.csv`, from
+/// (`crates/verify/data/liggghts_three_body.csv`, from
 /// `benches/peers/liggghts_three_body.sh`: same particles, plate of the same
 /// material, same start and step).
 ///

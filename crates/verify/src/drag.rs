@@ -17,7 +17,7 @@ use granflow_psychro::{Psychrometrics, properties};
 
 use super::{Case, Options, Quantity, timed};
 
-const REFERENCE: &str = include_str!("../../crates/drag/tests/data/drag_reference.csv");
+const REFERENCE: &str = include_str!("../../drag/tests/data/drag_reference.csv");
 
 pub fn cases() -> Vec<Case> {
     vec![

@@ -2,7 +2,7 @@
 //! tests for verifying discrete element modelling codes at particle impact
 //! level", Granular Matter 13 (2011) 643-656, with the parameters and
 //! closed-form values of `shared/reference/chung_ooi_2011.md` (shipped as
-//! `tests/data/chung_ooi_2011.md`).
+//! `crates/verify/data/chung_ooi_2011.md`).
 //!
 //! - Tests 1-3: peak force, peak overlap and duration against the published
 //!   closed-form table, tolerance 1 % (the issue's); test 3's e_out against
@@ -19,7 +19,7 @@
 //!   decides): NOT checked against Maw, Barber & Fawcett (1976); their theory
 //!   is not implemented here. Test 4 (alumina, every angle) is checked against
 //!   LIGGGHTS 3.8, an independent implementation of the same Hertz-Mindlin
-//!   (Tsuji) model (`tests/data/liggghts_chung_ooi_test4.csv`, from
+//!   (Tsuji) model (`crates/verify/data/liggghts_chung_ooi_test4.csv`, from
 //!   `benches/peers/liggghts_chung_ooi_test4.sh`), within 1 % of the
 //!   friction-impulse scale `mu (1 + e) v_n`; the partial-slip points of all
 //!   tests are also checked for time-step convergence (the same model at
@@ -371,9 +371,9 @@ fn regime(s: &Shot, e: f64, mu: f64) -> &'static str {
     }
 }
 
-const LIGGGHTS_TEST4: &str = include_str!("../../tests/data/liggghts_chung_ooi_test4.csv");
+const LIGGGHTS_TEST4: &str = include_str!("../data/liggghts_chung_ooi_test4.csv");
 
-/// Test 4 (alumina) against LIGGGHTS 3.8 (`tests/data/liggghts_chung_ooi_test4.csv`,
+/// Test 4 (alumina) against LIGGGHTS 3.8 (`crates/verify/data/liggghts_chung_ooi_test4.csv`,
 /// from `benches/peers/liggghts_chung_ooi_test4.sh`): an independent
 /// implementation of the same Hertz-Mindlin (Tsuji) model, run with the same
 /// start (1e-7 m above the plane) and step (1e-8 s). This covers the
@@ -403,10 +403,10 @@ fn liggghts_test4(out: &mut Vec<Quantity>) {
     }
 }
 
-const LIGGGHTS_PLANE: &str = include_str!("../../tests/data/liggghts_chung_ooi_plane.csv");
+const LIGGGHTS_PLANE: &str = include_str!("../data/liggghts_chung_ooi_plane.csv");
 
 /// Test 5 (sliding, e = 1) on a rigid plane against LIGGGHTS 3.8
-/// (`tests/data/liggghts_chung_ooi_plane.csv`, from
+/// (`crates/verify/data/liggghts_chung_ooi_plane.csv`, from
 /// `benches/peers/liggghts_chung_ooi_plane.sh`), same start and step.
 ///
 /// The table also holds test 6 (spinning, e = 0.5), which is not compared:
