@@ -49,6 +49,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,
+        rotation: true,
     };
     let mut dem = Dem::new(
         p,

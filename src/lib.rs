@@ -1,15 +1,40 @@
 //! # granflow
 //!
 //! DEM-CFD simulation of fluidized-bed spray granulators, particle by
-//! particle: the integration crate that assembles the physics crates
-//! (`granflow-contact` so far) and the `granflow` command line.
+//! particle: the integration crate that assembles the physics crates into
+//! the granulator, and the `granflow` command line.
 //!
-//! - [`report`]: markdown tables (for the book) from `verify --json` output;
-//! - [`verify`]: the verification cases behind `granflow verify`, each
-//!   quantity with its reference, error, tolerance and cost.
+//! The data path: a [`scene::Scene`] (a TOML file, parsed and validated) ->
+//! an [`apparatus::Apparatus`] (walls, gas mesh, distributor, nozzle, spray
+//! zone) -> a [`simulation::Simulation`] (the coupled state; its `step()`
+//! lists the stages) -> the [`run`] loop (progress, checkpoints, stop on
+//! Ctrl-C or blow-up) -> the [`output`] folder (CSV, PNG, VTK, summary).
+//!
+//! - [`check`]: what a scene implies, without running it;
+//! - [`checkpoint`]: restart files, bit-identical continuation;
+//! - [`verify`]: the verification cases (`granflow-verify`'s and the
+//!   scene-level ones of [`scene_cases`]);
+//! - [`report`]: markdown tables (for the book) from `verify --json` output.
 
+pub mod apparatus;
+pub mod check;
+pub mod checkpoint;
+pub mod error;
+pub mod output;
 pub mod report;
+pub mod run;
+pub mod scene;
+pub mod scene_cases;
+pub mod simulation;
 pub mod verify;
+
+pub use error::SceneError;
+pub use scene::Scene;
+pub use simulation::Simulation;
+
+/// The quick Wurster scene, embedded: what `granflow` runs with no
+/// arguments.
+pub const QUICK_WURSTER: &str = include_str!("../scenes/wurster_quick.toml");
 
 /// Write `bytes` to `path` atomically: to a temporary file beside it, then a
 /// rename, so that no reader ever sees a half-written file.

@@ -3,8 +3,12 @@
 use std::io::Write;
 use std::process::ExitCode;
 
+use std::path::PathBuf;
+
 use clap::{Parser, Subcommand};
+use granflow::run::{RunOptions, STOP};
 use granflow::verify::{self, Options, Quantity};
+use granflow::{Scene, SceneError};
 
 #[derive(Parser)]
 #[command(
@@ -13,12 +17,46 @@ use granflow::verify::{self, Options, Quantity};
     about = "DEM-CFD of fluidized-bed spray granulators"
 )]
 struct Cli {
+    /// With no command: run the embedded quick Wurster scene into a new
+    /// folder under ./granflow-out/.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run a scene: fill, settle, the coupled run, outputs and checkpoints.
+    Run {
+        /// The scene file (TOML; see scenes/).
+        scene: PathBuf,
+        /// Output folder (default: a new numbered folder under ./granflow-out/).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Continue from a checkpoint (a run's checkpoint.ckpt or a settled.ckpt).
+        #[arg(long)]
+        restart: Option<PathBuf>,
+        /// Write into an output folder that already holds results.
+        #[arg(long)]
+        force: bool,
+        /// The pipeline check: start-up and statistics of 0.02 s each, a short settle.
+        #[arg(long)]
+        quick: bool,
+        /// Simulated time of the statistics run (s), in place of the scene's.
+        #[arg(long)]
+        duration: Option<f64>,
+        /// Print only errors.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Print what a scene implies (time steps, flows, mesh, memory, an
+    /// estimated wall time from a short probe) without running it.
+    Check {
+        /// The scene file.
+        scene: PathBuf,
+        /// Skip the timed probe.
+        #[arg(long)]
+        no_probe: bool,
+    },
     /// Run verification cases: each quantity against an independent reference.
     Verify {
         /// Cases to run (see --list).
@@ -108,9 +146,94 @@ fn print_text(out: &mut impl Write, q: &Quantity) -> std::io::Result<()> {
     )
 }
 
+fn fail(e: &SceneError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(e.exit_code())
+}
+
+fn install_stop_handler() {
+    // A second Ctrl-C while the checkpoint is written ends the process.
+    let _ = ctrlc::set_handler(|| {
+        if STOP.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!("\nstopping at the end of this interval (a checkpoint will be written) ...");
+    });
+}
+
+fn run_scene(scene: Result<Scene, SceneError>, opts: &RunOptions) -> ExitCode {
+    let scene = match scene {
+        Ok(s) => s,
+        Err(e) => return fail(&e),
+    };
+    install_stop_handler();
+    match granflow::run::run(scene, opts) {
+        Ok(r) => {
+            if r.ending == granflow::run::Ending::Stopped {
+                ExitCode::from(130)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        Err(e) => fail(&e),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let (cases, all, quick, sweep, json, list) = match cli.command {
+    let command = match cli.command {
+        None => {
+            eprintln!(
+                "granflow: no command; running the embedded quick Wurster scene (`granflow --help` for the others)"
+            );
+            return run_scene(
+                Scene::load(
+                    granflow::QUICK_WURSTER,
+                    "scenes/wurster_quick.toml (embedded)",
+                ),
+                &RunOptions::default(),
+            );
+        }
+        Some(c) => c,
+    };
+    let (cases, all, quick, sweep, json, list) = match command {
+        Command::Run {
+            scene,
+            out,
+            restart,
+            force,
+            quick,
+            duration,
+            quiet,
+        } => {
+            let s = Scene::from_file(&scene).and_then(|mut s| {
+                if let Some(d) = duration {
+                    s.scene.duration = d;
+                    s.validate()?;
+                }
+                Ok(if quick { s.quick(0.02) } else { s })
+            });
+            return run_scene(
+                s,
+                &RunOptions {
+                    out,
+                    force,
+                    restart,
+                    quiet,
+                },
+            );
+        }
+        Command::Check { scene, no_probe } => {
+            return match Scene::from_file(&scene)
+                .and_then(|s| granflow::check::check(&s, !no_probe))
+            {
+                Ok(text) => {
+                    print!("{text}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(&e),
+            };
+        }
         Command::Verify {
             cases,
             all,

@@ -7,7 +7,9 @@ pub use granflow_verify::*;
 
 /// Every case: the physics crates' first, then the scene-level ones.
 pub fn cases() -> Vec<Case> {
-    granflow_verify::cases()
+    let mut v = granflow_verify::cases();
+    v.extend(crate::scene_cases::cases());
+    v
 }
 
 /// Look a case up by name.

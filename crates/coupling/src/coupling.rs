@@ -66,6 +66,9 @@ pub struct Coupling {
     offsets: Vec<u32>,
     field: VoidFractionField,
     impulse: Vec<Vector3<f64>>,
+    frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)>,
+    sink: [Vec<f64>; 3],
+    particle_impulse: Vector3<f64>,
     timing: Timing,
     intervals: u64,
 }
@@ -121,6 +124,9 @@ impl Coupling {
             offsets,
             field,
             impulse: vec![Vector3::zeros(); n],
+            frozen: Vec::with_capacity(n),
+            sink: [Vec::new(), Vec::new(), Vec::new()],
+            particle_impulse: Vector3::zeros(),
             timing: Timing::default(),
             intervals: 0,
         })
@@ -158,83 +164,110 @@ impl Coupling {
         Ok(())
     }
 
-    /// One interval: `interval` DEM steps, then one gas step.
+    /// One interval: `interval` DEM steps, then one gas step; the stages
+    /// below in order (a caller that samples the particles between DEM
+    /// steps, as the granulator's spray zone does, calls them itself).
     pub fn step(&mut self) -> Result<IntervalReport, CouplingError> {
+        self.begin_interval();
+        for _ in 0..self.cfg.interval {
+            self.gas_forces()?;
+            self.dem_step()?;
+        }
+        self.end_interval()?;
+        self.gas_step()
+    }
+
+    /// Stage 1, at the start of an interval: freeze the gas at each
+    /// particle (eps and grad p from its cells, the gas velocity at its
+    /// position), as the gas itself is frozen over the interval (a particle
+    /// moves a few per cent of a cell in an interval: 50 steps of 4e-6 s at
+    /// 1 m/s are 0.2 mm); zero the exchange accumulators.
+    pub fn begin_interval(&mut self) {
         let t0 = Instant::now();
         let n = self.dem.particles.len();
-        let dt = self.dem.config().dt;
         let gas = &self.gas;
-        let cfg = self.cfg;
-        let (rho, mu) = (gas.config().density, gas.config().viscosity);
-        let g = gas.config().gravity;
-        // Frozen per particle over the interval, as the gas is: eps and
-        // grad p from its cells, and the gas velocity at its position, at
-        // the start (a particle moves a few per cent of a cell in an
-        // interval: 50 steps of 4e-6 s at 1 m/s are 0.2 mm). The drag is
-        // recomputed every DEM step with the particle's velocity.
         let (w, off) = (&self.weights, &self.offsets);
         let x0 = &self.dem.particles.position;
-        let mut frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let cells = &w[off[i] as usize..off[i + 1] as usize];
-                let mut e = 0.0;
-                let mut gp = Vector3::zeros();
-                for &(c, f) in cells {
-                    e += f * gas.eps()[c as usize];
-                    gp += f * gas.pressure_gradient(c as usize);
-                }
-                (e, gp, gas.velocity_at(&x0[i]))
-            })
-            .collect();
-        self.impulse.iter_mut().for_each(|v| *v = Vector3::zeros());
+        self.frozen.clear();
+        self.frozen.par_extend((0..n).into_par_iter().map(|i| {
+            let cells = &w[off[i] as usize..off[i + 1] as usize];
+            let mut e = 0.0;
+            let mut gp = Vector3::zeros();
+            for &(c, f) in cells {
+                e += f * gas.eps()[c as usize];
+                gp += f * gas.pressure_gradient(c as usize);
+            }
+            (e, gp, gas.velocity_at(&x0[i]))
+        }));
+        self.impulse.clear();
+        self.impulse.resize(n, Vector3::zeros());
         self.timing.coupling_s += t0.elapsed().as_secs_f64();
-        for _ in 0..cfg.interval {
-            let t1 = Instant::now();
-            let p = &mut self.dem.particles;
-            let (v, r) = (&p.velocity, &p.radius);
-            let ext = &mut p.external_force;
-            let frozen_ref = &frozen;
-            // In place, in parallel: each particle's total gas force into its
-            // external force, its exchange impulse into its accumulator.
-            ext.par_iter_mut()
-                .zip(self.impulse.par_iter_mut())
-                .enumerate()
-                .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
-                    let (eps, gp, u) = frozen_ref[i];
-                    let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
-                    let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
-                    let (exchange, total) = match cfg.model {
-                        ModelForm::A => (drag, drag - gp * vol),
-                        ModelForm::B => {
-                            (drag / eps, model_b_particle_force(&drag, eps, vol, rho, &g))
-                        }
-                    };
-                    *e = total;
-                    *imp += exchange * dt;
-                    Ok(())
-                })?;
-            self.timing.coupling_s += t1.elapsed().as_secs_f64();
-            let t2 = Instant::now();
-            self.dem.step()?;
-            self.timing.dem_s += t2.elapsed().as_secs_f64();
-            if self.dem.particles.len() != n {
-                return Err(CouplingError::InvalidParameter {
-                    name: "particle count",
-                    value: self.dem.particles.len() as f64,
-                    expected: "constant in a coupled run (the engine removed particles: use Leaving::Error)",
-                });
-            }
-            // The engine re-sorted the particles in memory: the per-particle
-            // state of the interval follows them.
-            if let Some(order) = self.dem.last_order() {
-                frozen = order.iter().map(|&o| frozen[o]).collect();
-                self.impulse = order.iter().map(|&o| self.impulse[o]).collect();
-            }
+    }
+
+    /// Stage 2, before each DEM step: each particle's gas force (drag with
+    /// its present velocity against the frozen gas, and the pressure force
+    /// or buoyancy) into its external force, and its exchange impulse over
+    /// the step into its accumulator.
+    pub fn gas_forces(&mut self) -> Result<(), CouplingError> {
+        let t1 = Instant::now();
+        let dt = self.dem.config().dt;
+        let cfg = self.cfg;
+        let gc = self.gas.config();
+        let (rho, mu, g) = (gc.density, gc.viscosity, gc.gravity);
+        let p = &mut self.dem.particles;
+        let (v, r) = (&p.velocity, &p.radius);
+        let ext = &mut p.external_force;
+        let frozen = &self.frozen;
+        ext.par_iter_mut()
+            .zip(self.impulse.par_iter_mut())
+            .enumerate()
+            .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
+                let (eps, gp, u) = frozen[i];
+                let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
+                let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
+                let (exchange, total) = match cfg.model {
+                    ModelForm::A => (drag, drag - gp * vol),
+                    ModelForm::B => (drag / eps, model_b_particle_force(&drag, eps, vol, rho, &g)),
+                };
+                *e = total;
+                *imp += exchange * dt;
+                Ok(())
+            })?;
+        self.timing.coupling_s += t1.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Stage 3: one DEM step. The particle count must not change; where
+    /// the engine re-sorted the particles in memory, the interval's
+    /// per-particle state follows them.
+    pub fn dem_step(&mut self) -> Result<(), CouplingError> {
+        let n = self.frozen.len();
+        let t2 = Instant::now();
+        self.dem.step()?;
+        self.timing.dem_s += t2.elapsed().as_secs_f64();
+        if self.dem.particles.len() != n {
+            return Err(CouplingError::InvalidParameter {
+                name: "particle count",
+                value: self.dem.particles.len() as f64,
+                expected: "constant in a coupled run (the engine removed particles: use Leaving::Error)",
+            });
         }
-        // eps at the end of the interval, the sink distributed with the
-        // same weights.
+        if let Some(order) = self.dem.last_order() {
+            let t = Instant::now();
+            self.frozen = order.iter().map(|&o| self.frozen[o]).collect();
+            self.impulse = order.iter().map(|&o| self.impulse[o]).collect();
+            self.timing.coupling_s += t.elapsed().as_secs_f64();
+        }
+        Ok(())
+    }
+
+    /// Stage 4, at the end of an interval: eps from the particles' new
+    /// positions, and the interval's exchange impulses as the gas's
+    /// explicit momentum source (time-averaged over the gas step, spread
+    /// with the same weights as the eps).
+    pub fn end_interval(&mut self) -> Result<(), CouplingError> {
         let t3 = Instant::now();
+        let cfg = self.cfg;
         let p = &self.dem.particles;
         self.field = compute(
             cfg.void_fraction,
@@ -246,36 +279,51 @@ impl Coupling {
             &mut self.offsets,
         )?;
         let len = self.gas.mesh().len();
-        let mut sink = [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
+        for snk in &mut self.sink {
+            snk.clear();
+            snk.resize(len, 0.0);
+        }
         let mut particle_impulse = Vector3::zeros();
-        for i in 0..n {
+        for i in 0..p.len() {
             let imp = self.impulse[i];
             particle_impulse += imp;
             for &(c, f) in &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
                 for a in 0..3 {
-                    sink[a][c as usize] -= f * imp[a];
+                    self.sink[a][c as usize] -= f * imp[a];
                 }
             }
         }
+        self.particle_impulse = particle_impulse;
         let scale = 1.0 / (self.gas.mesh().cell_volume() * self.gas.config().dt);
-        for (src, snk) in self.gas.source.iter_mut().zip(&sink) {
+        for (src, snk) in self.gas.source.iter_mut().zip(&self.sink) {
             for (s, v) in src.iter_mut().zip(snk) {
                 *s = v * scale;
             }
         }
         self.gas.set_eps_next(&self.field.eps)?;
         self.timing.coupling_s += t3.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Stage 5: the gas step with the new eps and the source; the
+    /// interval's report.
+    pub fn gas_step(&mut self) -> Result<IntervalReport, CouplingError> {
         let t4 = Instant::now();
         let gas_report = self.gas.step()?;
         self.timing.gas_s += t4.elapsed().as_secs_f64();
         self.intervals += 1;
         Ok(IntervalReport {
-            particle_impulse,
+            particle_impulse: self.particle_impulse,
             gas_impulse: self.gas.source_impulse(),
             clamped_volume: self.field.clamped_volume,
             min_eps_unclamped: self.field.min_eps_unclamped,
             gas: gas_report,
         })
+    }
+
+    /// Restore the count of intervals done (continuing a checkpointed run).
+    pub fn set_intervals(&mut self, intervals: u64) {
+        self.intervals = intervals;
     }
 
     /// Run `n` intervals on a worker of the current rayon pool; the report

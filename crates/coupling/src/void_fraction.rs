@@ -9,7 +9,10 @@
 //!   "divided" model), smooth as a particle crosses a face.
 //!
 //! Sub-volumes in blocked cells or outside the mesh go to the centre cell
-//! (counted as `redistributed_volume`). A cell whose solids fraction would
+//! (counted as `redistributed_volume`); a particle whose centre is in a
+//! blocked cell (the stair-step of a curved vessel wall blocks cells that
+//! are more than half outside it) goes whole to its nearest open
+//! neighbour, also counted. A cell whose solids fraction would
 //! exceed `1 - eps_min` is clamped to `eps_min` and the excess is counted in
 //! `clamped_volume`: the clamp never loses volume silently.
 
@@ -75,7 +78,13 @@ pub fn particle_cells(
     r: f64,
     out: &mut Vec<(u32, f64)>,
 ) -> Option<f64> {
-    let home = mesh.cell_at(x).filter(|&c| !mesh.is_solid(c))?;
+    let (home, displaced) = home_cell(mesh, x)?;
+    if displaced {
+        // A centre in a stair-stepped wall cell: the whole volume to the
+        // nearest open neighbour.
+        out.push((home as u32, 1.0));
+        return Some(1.0);
+    }
     match method {
         VoidFraction::Centre => {
             out.push((home as u32, 1.0));
@@ -100,6 +109,39 @@ pub fn particle_cells(
             Some(moved)
         }
     }
+}
+
+/// The open cell a particle at `x` belongs to: the cell of its centre, or,
+/// where the stair-step of a curved wall blocks that cell although the
+/// particle is inside the wall (a cell more than half outside the vessel),
+/// the open one of its 26 neighbours whose centre is nearest (`true`:
+/// displaced). `None` outside the mesh or with no open neighbour.
+pub fn home_cell(mesh: &Mesh, x: &Vector3<f64>) -> Option<(usize, bool)> {
+    let c = mesh.cell_at(x)?;
+    if !mesh.is_solid(c) {
+        return Some((c, false));
+    }
+    let at = mesh.coords(c);
+    let mut best: Option<(f64, usize)> = None;
+    for dz in -1..=1 {
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let q = [at[0] + dx, at[1] + dy, at[2] + dz];
+                if !mesh.interior(q) {
+                    continue;
+                }
+                let n = mesh.idx(q[0], q[1], q[2]);
+                if mesh.is_solid(n) {
+                    continue;
+                }
+                let d = (mesh.centre(q) - x).norm_squared();
+                if best.is_none_or(|b| d < b.0) {
+                    best = Some((d, n));
+                }
+            }
+        }
+    }
+    best.map(|b| (b.1, true))
 }
 
 /// The gas fraction of every cell and what the clamp did.

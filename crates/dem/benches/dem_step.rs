@@ -46,6 +46,7 @@ fn bench(c: &mut Criterion) {
             wall: WallMaterial::Rigid,
             leaving: Leaving::Error,
             sort_every: 20,
+            rotation: true,
         };
         let mut dem = Dem::new(p, walls, model, cfg).unwrap();
         dem.run(100).unwrap();

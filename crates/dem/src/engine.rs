@@ -58,6 +58,9 @@ pub struct DemConfig {
     /// Re-sort the particles in memory by grid cell every this many pair-list
     /// rebuilds, for cache locality (0: never).
     pub sort_every: u32,
+    /// Integrate the rotation (off: angular velocities stay zero, the
+    /// contacts act as on spheres that cannot turn).
+    pub rotation: bool,
 }
 
 impl DemConfig {
@@ -74,6 +77,7 @@ impl DemConfig {
             wall: WallMaterial::Rigid,
             leaving: Leaving::Error,
             sort_every: 20,
+            rotation: true,
         }
     }
 }
@@ -98,7 +102,28 @@ pub struct Stats {
 }
 
 type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
-type WallHist = Vec<(u32, u32, ContactHistory)>;
+/// The tangential histories of one particle's wall contacts, by (wall,
+/// feature).
+pub type WallHist = Vec<(u32, u32, ContactHistory)>;
+
+/// The evolving state of a [`Dem`] (see [`Dem::state`]).
+#[derive(Debug, Clone)]
+pub struct DemState {
+    /// The particles, with their forces of the last evaluation.
+    pub particles: Particles,
+    /// The pair list (sorted, `i < j`).
+    pub pairs: Vec<(u32, u32)>,
+    /// Contact history per pair.
+    pub histories: Vec<ContactHistory>,
+    /// Wall-contact histories per particle.
+    pub wall_histories: Vec<WallHist>,
+    /// Positions at the last pair-list build (the rebuild criterion).
+    pub positions_at_build: Vec<Vector3<f64>>,
+    /// Counters (the re-sort cadence reads the rebuild count).
+    pub stats: Stats,
+    /// Simulated time (s).
+    pub time: f64,
+}
 
 /// The engine.
 pub struct Dem {
@@ -122,6 +147,8 @@ pub struct Dem {
     wall_hist: Vec<WallHist>,
     wall_out: Vec<(Vector3<f64>, Vector3<f64>)>,
     x_build: Vec<Vector3<f64>>,
+    wall_start: Vec<u32>,
+    wall_cand: Vec<u32>,
     v_pred: Vec<Vector3<f64>>,
     w_pred: Vec<Vector3<f64>>,
     stats: Stats,
@@ -192,6 +219,8 @@ impl Dem {
             wall_hist: vec![Vec::new(); n],
             wall_out: vec![(Vector3::zeros(), Vector3::zeros()); n],
             x_build: Vec::new(),
+            wall_start: Vec::new(),
+            wall_cand: Vec::new(),
             v_pred: vec![Vector3::zeros(); n],
             w_pred: vec![Vector3::zeros(); n],
             stats: Stats::default(),
@@ -281,6 +310,70 @@ impl Dem {
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.time
+    }
+
+    /// Everything of the run that evolves, to checkpoint it: restored with
+    /// [`Dem::from_state`] (and the same walls, model and configuration),
+    /// the run continues bit for bit as if it had never stopped.
+    pub fn state(&self) -> DemState {
+        DemState {
+            particles: self.particles.clone(),
+            pairs: self.pairs.clone(),
+            histories: self.hist.clone(),
+            wall_histories: self.wall_hist.clone(),
+            positions_at_build: self.x_build.clone(),
+            stats: self.stats,
+            time: self.time,
+        }
+    }
+
+    /// An engine continuing from `state` (see [`Dem::state`]). The forces
+    /// of the state's last evaluation are kept (velocity Verlet needs them
+    /// for its first half kick); lengths and pair indices are checked.
+    pub fn from_state(
+        state: DemState,
+        walls: WallSet,
+        model: ContactModel,
+        cfg: DemConfig,
+    ) -> Result<Self, DemError> {
+        let n = state.particles.len();
+        let bad = |name: &'static str, value: usize| DemError::InvalidParameter {
+            name,
+            value: value as f64,
+            expected: "consistent with the particle count of the state",
+        };
+        if state.histories.len() != state.pairs.len() {
+            return Err(bad("histories", state.histories.len()));
+        }
+        if state.wall_histories.len() != n {
+            return Err(bad("wall_histories", state.wall_histories.len()));
+        }
+        if state.positions_at_build.len() != n {
+            return Err(bad("positions_at_build", state.positions_at_build.len()));
+        }
+        let sorted = state.pairs.windows(2).all(|w| w[0] < w[1]);
+        if !sorted || state.pairs.iter().any(|&(i, j)| i >= j || j as usize >= n) {
+            return Err(DemError::InvalidParameter {
+                name: "pairs",
+                value: state.pairs.len() as f64,
+                expected: "sorted pairs (i, j), i < j < particle count",
+            });
+        }
+        let forces = (
+            state.particles.force.clone(),
+            state.particles.torque.clone(),
+        );
+        let mut dem = Self::new(state.particles, walls, model, cfg)?;
+        dem.particles.force = forces.0;
+        dem.particles.torque = forces.1;
+        dem.install_pairs(state.pairs, state.histories);
+        dem.wall_hist = state.wall_histories;
+        dem.x_build = state.positions_at_build;
+        dem.build_wall_candidates();
+        dem.stats = state.stats;
+        dem.time = state.time;
+        dem.last_order = None;
+        Ok(dem)
     }
 
     /// Counters.
@@ -435,6 +528,59 @@ impl Dem {
                 hist[m] = self.hist[k];
             }
         }
+        self.install_pairs(new, hist);
+        self.x_build = self.particles.position.clone();
+        self.build_wall_candidates();
+        self.stats.rebuilds += 1;
+        self.stats.pairs = self.pairs.len();
+    }
+
+    /// Per particle, the walls it can touch before the next list build:
+    /// those within `r + skin / 2` plus the damping look-ahead of its
+    /// position at the build (a particle moves at most half the skin before
+    /// the list is rebuilt), and every moving wall. In wall order, so that
+    /// the force pass sums exactly what a loop over all walls would (the
+    /// others give no contact): the wall cost per particle-step no longer
+    /// grows with the number of walls.
+    fn build_wall_candidates(&mut self) {
+        let p = &self.particles;
+        let walls = self.walls.walls();
+        let reach_extra = 0.5 * self.cfg.skin + 25.0 * self.cfg.dt + 1e-9;
+        let lists: Vec<Vec<u32>> = p
+            .position
+            .par_iter()
+            .zip(p.radius.par_iter())
+            .map(|(x, &r)| {
+                let mut ts: Vec<Touch> = Vec::new();
+                walls
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, w)| {
+                        if w.velocity != Vector3::zeros() || w.angular_velocity != Vector3::zeros()
+                        {
+                            return true;
+                        }
+                        ts.clear();
+                        w.touches(x, r + reach_extra, &mut ts);
+                        !ts.is_empty()
+                    })
+                    .map(|(k, _)| k as u32)
+                    .collect()
+            })
+            .collect();
+        self.wall_start.clear();
+        self.wall_cand.clear();
+        self.wall_start.push(0);
+        for l in lists {
+            self.wall_cand.extend_from_slice(&l);
+            self.wall_start.push(self.wall_cand.len() as u32);
+        }
+    }
+
+    /// Make `new` (sorted, `i < j`) the pair list with its histories: the
+    /// incidence lists and per-pair properties that the force pass reads.
+    fn install_pairs(&mut self, new: Vec<(u32, u32)>, hist: Vec<ContactHistory>) {
+        let p = &self.particles;
         let n = p.len();
         let mut count = vec![0u32; n + 1];
         for &(i, j) in &new {
@@ -466,15 +612,13 @@ impl Dem {
         self.hist = hist;
         self.inc_start = count;
         self.inc = inc;
-        self.x_build = p.position.clone();
-        self.stats.rebuilds += 1;
-        self.stats.pairs = self.pairs.len();
     }
 
     /// Forces and torques at the present positions, seen with the
     /// velocities predicted to the full step from the last force.
     fn evaluate_forces(&mut self) {
         let h = 0.5 * self.cfg.dt;
+        let rotation = self.cfg.rotation;
         {
             let p = &self.particles;
             self.v_pred
@@ -483,7 +627,11 @@ impl Dem {
                 .enumerate()
                 .for_each(|(i, (vp, wp))| {
                     *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
-                    *wp = p.omega[i] + p.torque[i] * (h / p.inertia[i]);
+                    *wp = if rotation {
+                        p.omega[i] + p.torque[i] * (h / p.inertia[i])
+                    } else {
+                        p.omega[i]
+                    };
                 });
         }
         let model = self.model;
@@ -495,6 +643,7 @@ impl Dem {
         self.last_order = None;
         let dt = self.cfg.dt;
         let h = 0.5 * dt;
+        let rotation = self.cfg.rotation;
         {
             let p = &mut self.particles;
             let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
@@ -505,7 +654,9 @@ impl Dem {
                 .enumerate()
                 .for_each(|(i, ((x, v), w))| {
                     *v += f[i] * (h / m[i]);
-                    *w += t[i] * (h / ii[i]);
+                    if rotation {
+                        *w += t[i] * (h / ii[i]);
+                    }
                     *x += *v * dt;
                 });
         }
@@ -538,7 +689,9 @@ impl Dem {
                 .enumerate()
                 .for_each(|(i, (v, w))| {
                     *v += f[i] * (h / m[i]);
-                    *w += t[i] * (h / ii[i]);
+                    if rotation {
+                        *w += t[i] * (h / ii[i]);
+                    }
                 });
         }
         self.time += dt;
@@ -643,6 +796,7 @@ impl KernelVisitor for Forces<'_> {
             .sum();
         // Walls: per particle, histories matched by (wall, feature).
         let walls = &d.walls;
+        let (wall_start, wall_cand) = (&d.wall_start, &d.wall_cand);
         let wall_contacts: usize = d
             .wall_out
             .par_iter_mut()
@@ -679,7 +833,10 @@ impl KernelVisitor for Forces<'_> {
                     i_roll: 1.4 * p.mass[i] * r * r,
                 };
                 let mut touching = 0;
-                for (wi, wall) in walls.walls().iter().enumerate() {
+                let cands = &wall_cand[wall_start[i] as usize..wall_start[i + 1] as usize];
+                for &wi in cands {
+                    let wi = wi as usize;
+                    let wall = &walls.walls()[wi];
                     ts.clear();
                     // As for pairs: within the look-ahead of the onset
                     // impulse (the damping of the half step before first

@@ -102,6 +102,48 @@ impl Particles {
         FieldId(self.fields.len() - 1)
     }
 
+    /// Names of the extra columns, in the order they were attached (a
+    /// column's [`FieldId`] is its position here).
+    pub fn field_names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The id the next pushed particle gets.
+    pub fn next_id(&self) -> u64 {
+        self.next_id
+    }
+
+    /// Set the id the next pushed particle gets (restoring a checkpoint);
+    /// refused if it would repeat an id in use.
+    pub fn set_next_id(&mut self, next: u64) -> Result<(), DemError> {
+        if self.id.iter().any(|&i| i >= next) {
+            return Err(DemError::InvalidParameter {
+                name: "next_id",
+                value: next as f64,
+                expected: "above every particle id in use",
+            });
+        }
+        self.next_id = next;
+        Ok(())
+    }
+
+    /// Set the ids (restoring a checkpoint): one per particle, distinct;
+    /// the next id becomes one above the largest.
+    pub fn set_ids(&mut self, ids: Vec<u64>) -> Result<(), DemError> {
+        let mut sorted = ids.clone();
+        sorted.sort_unstable();
+        if ids.len() != self.len() || sorted.windows(2).any(|w| w[0] == w[1]) {
+            return Err(DemError::InvalidParameter {
+                name: "ids",
+                value: ids.len() as f64,
+                expected: "one distinct id per particle",
+            });
+        }
+        self.next_id = sorted.last().map_or(0, |m| m + 1);
+        self.id = ids;
+        Ok(())
+    }
+
     /// The column's values.
     pub fn values(&self, id: FieldId) -> &[f64] {
         &self.fields[id.0]

@@ -16,6 +16,7 @@ fn cfg() -> DemConfig {
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,
+        rotation: true,
     }
 }
 

@@ -19,6 +19,7 @@ fn cfg(lo: Vector3<f64>, hi: Vector3<f64>, g: f64) -> DemConfig {
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,
+        rotation: true,
     }
 }
 

@@ -23,6 +23,7 @@ pub struct Mesh {
     dims: [usize; 3],
     stride: [usize; 3],
     solid: Vec<bool>,
+    closed: [Vec<bool>; 3],
 }
 
 impl Mesh {
@@ -53,6 +54,7 @@ impl Mesh {
             dims,
             stride,
             solid: vec![false; len],
+            closed: [vec![false; len], vec![false; len], vec![false; len]],
         })
     }
 
@@ -184,6 +186,90 @@ impl Mesh {
         }
         count
     }
+    /// Whether the face of axis `axis` at array index `f` (the low face of
+    /// cell `f`) is closed by a thin wall.
+    #[inline]
+    pub fn is_closed(&self, axis: usize, f: usize) -> bool {
+        self.closed[axis][f]
+    }
+
+    /// Close the faces that a wall too thin to block a cell crosses (a
+    /// draft tube of 2 mm in cells of 10 mm): every interior face between
+    /// two open cells whose centre-to-centre segment passes through the
+    /// solid of `walls` at one of `samples` evenly spaced points. A closed
+    /// face carries no flow and no diffusion; the velocities along it on
+    /// either side are not tied to zero (a thin wall without shear: the
+    /// mesh cannot resolve its boundary layer anyway). Returns the number
+    /// of faces closed.
+    pub fn close_thin_walls(&mut self, walls: &WallSet, samples: usize) -> usize {
+        let samples = samples.max(1);
+        let n = self.n;
+        let mut count = 0;
+        for a in 0..3 {
+            let cells: Vec<usize> = self.interior_cells().collect();
+            for c in cells {
+                let x = self.coords(c);
+                if x[a] == 0 {
+                    continue;
+                }
+                let lo = c - self.stride[a];
+                if self.solid[c] || self.solid[lo] {
+                    continue;
+                }
+                let (pa, pb) = (self.centre(self.coords(lo)), self.centre(x));
+                let crosses = (0..samples).any(|k| {
+                    let t = (k as f64 + 0.5) / samples as f64;
+                    walls.solid_at(&(pa + (pb - pa) * t))
+                });
+                if crosses && (x[a] as usize) < n[a] {
+                    self.closed[a][c] = true;
+                    count += 1;
+                }
+            }
+        }
+        count
+    }
+
+    /// Block the cells with these array indices.
+    pub fn block_cells(&mut self, cells: &[usize]) {
+        for &c in cells {
+            self.solid[c] = true;
+        }
+    }
+
+    /// The open cells that no path of open faces (between open cells, not
+    /// closed by a thin wall) joins to a cell of `reach` (array indices):
+    /// pockets that walls cut off, which no flow can leave.
+    pub fn cut_off_cells(&self, reach: &[usize]) -> Vec<usize> {
+        let mut seen = vec![false; self.len()];
+        let mut stack: Vec<usize> = reach.iter().copied().filter(|&c| !self.solid[c]).collect();
+        for &c in &stack {
+            seen[c] = true;
+        }
+        while let Some(c) = stack.pop() {
+            let x = self.coords(c);
+            for a in 0..3 {
+                for up in [false, true] {
+                    let mut y = x;
+                    y[a] += if up { 1 } else { -1 };
+                    if !self.interior(y) {
+                        continue;
+                    }
+                    let n = self.idx(y[0], y[1], y[2]);
+                    let face = if up { n } else { c };
+                    if self.solid[n] || seen[n] || self.closed[a][face] {
+                        continue;
+                    }
+                    seen[n] = true;
+                    stack.push(n);
+                }
+            }
+        }
+        self.interior_cells()
+            .filter(|&c| !self.solid[c] && !seen[c])
+            .collect()
+    }
+
     /// Number of open (not blocked) interior cells.
     pub fn open_cells(&self) -> usize {
         self.interior_cells().filter(|&c| !self.solid[c]).count()

@@ -370,6 +370,9 @@ pub struct PressureSolver {
     pub absolute_tolerance: f64,
     /// Iteration cap.
     pub max_iterations: usize,
+    /// Red-black Gauss-Seidel sweeps before and after the coarse
+    /// correction on each level of the V-cycle.
+    pub sweeps: usize,
 }
 
 impl PressureSolver {
@@ -387,6 +390,7 @@ impl PressureSolver {
             tolerance: 1e-8,
             absolute_tolerance: 0.0,
             max_iterations: 500,
+            sweeps: 2,
         };
         s.rebuild_hierarchy();
         s
@@ -449,8 +453,10 @@ impl PressureSolver {
             }
             return;
         }
-        lv.colour_sweep(x, b, tmp, 0);
-        lv.colour_sweep(x, b, tmp, 1);
+        for _ in 0..self.sweeps {
+            lv.colour_sweep(x, b, tmp, 0);
+            lv.colour_sweep(x, b, tmp, 1);
+        }
         // residual into tmp
         lv.apply(x, tmp);
         tmp.iter_mut()
@@ -463,8 +469,10 @@ impl PressureSolver {
         let [x, b, tmp] = &mut left[level];
         let lv = &self.levels[level];
         lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
-        lv.colour_sweep(x, b, tmp, 1);
-        lv.colour_sweep(x, b, tmp, 0);
+        for _ in 0..self.sweeps {
+            lv.colour_sweep(x, b, tmp, 1);
+            lv.colour_sweep(x, b, tmp, 0);
+        }
     }
 
     fn precondition(&mut self) {

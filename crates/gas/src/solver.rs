@@ -103,6 +103,25 @@ pub struct Scalar {
     pub source: Vec<f64>,
 }
 
+/// The evolving state of a [`Gas`] (see [`Gas::state`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GasState {
+    /// Face velocities per axis (mesh arrays, ghosts included).
+    pub u: [Vec<f64>; 3],
+    /// Pressure (mesh array).
+    pub p: Vec<f64>,
+    /// Gas fraction of the present step.
+    pub eps: Vec<f64>,
+    /// Gas fraction the next step ends with.
+    pub eps_next: Vec<f64>,
+    /// Values of each scalar, in the order they were added.
+    pub scalars: Vec<Vec<f64>>,
+    /// Steps taken.
+    pub steps: u64,
+    /// Simulated time (s).
+    pub time: f64,
+}
+
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepReport {
@@ -136,6 +155,10 @@ pub struct Gas {
     pub drag: Vec<f64>,
     /// Explicit momentum source per cell (N/m3), per axis.
     pub source: [Vec<f64>; 3],
+    /// A fixed body force per cell (N/m3), per axis: momentum put in that
+    /// is not the particles' (the momentum of a nozzle jet spread over the
+    /// cells it reaches). Not counted in [`Gas::source_impulse`].
+    pub body_force: [Vec<f64>; 3],
     /// Volume source per cell (1/s) and the velocity it enters with.
     pub volume_source: Vec<f64>,
     /// Velocity of the volume source per cell (m/s).
@@ -216,6 +239,7 @@ impl Gas {
             eps_next: vec![1.0; len],
             drag: zeros(),
             source: [zeros(), zeros(), zeros()],
+            body_force: [zeros(), zeros(), zeros()],
             volume_source: zeros(),
             jet_velocity: vec![Vector3::zeros(); len],
             scalars: Vec::new(),
@@ -404,7 +428,8 @@ impl Gas {
                         && (self.mesh.is_solid(f) || self.mesh.is_solid(lo));
                     let edge_blocked = (ia == 0 && self.mesh.is_solid(f))
                         || (ia == n[a] as isize && self.mesh.is_solid(lo));
-                    unk[f] = solved && !blocked && !edge_blocked;
+                    let thin = ia > 0 && ia < n[a] as isize && self.mesh.is_closed(a, f);
+                    unk[f] = solved && !blocked && !edge_blocked && !thin;
                 }
             }
             self.unknown[a] = unk;
@@ -782,11 +807,12 @@ impl Gas {
         for a in 0..3 {
             let sa = s[a];
             let (u, flux, unknown) = (&self.u[a], &self.flux, &self.unknown[a]);
-            let (drag, src, q, jet) = (
+            let (drag, src, q, jet, bf) = (
                 &self.drag,
                 &self.source[a],
                 &self.volume_source,
                 &self.jet_velocity,
+                &self.body_force[a],
             );
             let (e0, e1) = (&eps, &eps_next);
             let (us, af) = (&mut self.ustar[a], &mut self.af[a]);
@@ -843,8 +869,10 @@ impl Gas {
                         }
                         let sf = share(unknown[f + sa]) * src[f] + share(unknown[cl]) * src[cl];
                         impulse += sf * vol_dt;
+                        let fixed = share(unknown[f + sa]) * bf[f] + share(unknown[cl]) * bf[cl];
                         let body = ef0 * rho * g[a]
                             + sf
+                            + fixed
                             + 0.5 * rho * (q[f] * jet[f][a] + q[cl] * jet[cl][a]);
                         let kf = 0.5 * (drag[f] + drag[cl]);
                         let hh = rho * ef0 * u[f] + dt * (-rho * conv + mu * diff + body);
@@ -1099,12 +1127,12 @@ impl Gas {
                         flux[a][fl],
                     );
                     div += (flux[a][fh] * vh - flux[a][fl] * vl) / h[a];
-                    let eh = if mesh.is_solid(c + sa) {
+                    let eh = if mesh.is_solid(c + sa) || mesh.is_closed(a, c + sa) {
                         0.0
                     } else {
                         0.5 * (eps_next[c] + eps_next[c + sa])
                     };
-                    let el = if mesh.is_solid(c - sa) {
+                    let el = if mesh.is_solid(c - sa) || mesh.is_closed(a, c) {
                         0.0
                     } else {
                         0.5 * (eps_next[c] + eps_next[c - sa])
@@ -1245,9 +1273,53 @@ impl Gas {
 
     /// The momentum (N s) the explicit `source` put into the gas in the last
     /// step, per axis, summed over the faces it was applied on (with
-    /// sub-steps: of the last sub-step).
+    /// sub-steps: summed over them, the whole step's).
     pub fn source_impulse(&self) -> Vector3<f64> {
         Vector3::from(self.source_impulse)
+    }
+
+    /// Everything of the gas that evolves, to checkpoint it: restored with
+    /// [`Gas::restore`] on a gas built the same way, the run continues bit
+    /// for bit (the pressure solve is warm-started from `p` alone).
+    pub fn state(&self) -> GasState {
+        GasState {
+            u: self.u.clone(),
+            p: self.p.clone(),
+            eps: self.eps.clone(),
+            eps_next: self.eps_next.clone(),
+            scalars: self.scalars.iter().map(|s| s.values.clone()).collect(),
+            steps: self.step,
+            time: self.time,
+        }
+    }
+
+    /// Continue from `state` (see [`Gas::state`]); the arrays must have the
+    /// mesh's length and the scalars be those of this gas.
+    pub fn restore(&mut self, state: GasState) -> Result<(), GasError> {
+        let len = self.mesh.len();
+        let ok = state.u.iter().all(|u| u.len() == len)
+            && state.p.len() == len
+            && state.eps.len() == len
+            && state.eps_next.len() == len
+            && state.scalars.len() == self.scalars.len()
+            && state.scalars.iter().all(|s| s.len() == len);
+        if !ok {
+            return Err(GasError::InvalidParameter {
+                name: "state",
+                value: state.p.len() as f64,
+                expected: "arrays of the mesh's length and one per scalar of this gas",
+            });
+        }
+        self.u = state.u;
+        self.p = state.p;
+        self.eps = state.eps;
+        self.eps_next = state.eps_next;
+        for (sc, v) in self.scalars.iter_mut().zip(state.scalars) {
+            sc.values = v;
+        }
+        self.step = state.steps;
+        self.time = state.time;
+        Ok(())
     }
 
     /// The pressure solver (to pick the preconditioner, read its depth).

@@ -27,5 +27,5 @@ pub mod zone;
 
 pub use error::SprayError;
 pub use levels::{DepositSummary, LevelDeposition, Levels, Refusal};
-pub use residence::ResidenceTracker;
+pub use residence::{ResidenceTracker, TrackerState};
 pub use zone::{Membership, Shape, SprayZone};

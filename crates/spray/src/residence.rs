@@ -13,6 +13,28 @@ use nalgebra::Vector3;
 use crate::error::{SprayError, positive};
 use crate::zone::{Membership, SprayZone};
 
+/// The evolving state of a [`ResidenceTracker`], to checkpoint it (all
+/// per-particle arrays in the tracker's particle order).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackerState {
+    /// Sampling calls made so far.
+    pub calls: u64,
+    /// Cumulative residence time per particle (s).
+    pub total: Vec<f64>,
+    /// Completed passes per particle.
+    pub passes: Vec<u32>,
+    /// Inside at the last sample.
+    pub inside: Vec<bool>,
+    /// Duration of the open pass (s).
+    pub current: Vec<f64>,
+    /// Time of the last entry (s; NaN before the first).
+    pub last_entry: Vec<f64>,
+    /// Durations of the completed passes (s).
+    pub pass_durations: Vec<f64>,
+    /// Cycle times so far (s).
+    pub cycle_times: Vec<f64>,
+}
+
 /// Residence bookkeeping for `n` particles (structure of arrays).
 #[derive(Debug, Clone)]
 pub struct ResidenceTracker {
@@ -50,6 +72,53 @@ impl ResidenceTracker {
             pass_durations: Vec::new(),
             cycle_times: Vec::new(),
         })
+    }
+
+    /// The state, to checkpoint it.
+    pub fn state(&self) -> TrackerState {
+        TrackerState {
+            calls: self.calls as u64,
+            total: self.total.clone(),
+            passes: self.passes.clone(),
+            inside: self.inside.clone(),
+            current: self.current.clone(),
+            last_entry: self.last_entry.clone(),
+            pass_durations: self.pass_durations.clone(),
+            cycle_times: self.cycle_times.clone(),
+        }
+    }
+
+    /// A tracker continuing from `state` (arrays of one length).
+    pub fn from_state(
+        state: TrackerState,
+        membership: Membership,
+        every: usize,
+    ) -> Result<Self, SprayError> {
+        let n = state.total.len();
+        for (name, got) in [
+            ("passes", state.passes.len()),
+            ("inside", state.inside.len()),
+            ("current", state.current.len()),
+            ("last_entry", state.last_entry.len()),
+        ] {
+            if got != n {
+                return Err(SprayError::LengthMismatch {
+                    name,
+                    got,
+                    expected: n,
+                });
+            }
+        }
+        let mut t = Self::new(n, membership, every)?;
+        t.calls = state.calls as usize;
+        t.total = state.total;
+        t.passes = state.passes;
+        t.inside = state.inside;
+        t.current = state.current;
+        t.last_entry = state.last_entry;
+        t.pass_durations = state.pass_durations;
+        t.cycle_times = state.cycle_times;
+        Ok(t)
     }
 
     /// Number of particles.

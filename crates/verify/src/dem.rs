@@ -73,6 +73,7 @@ fn config(dt: f64, lo: Vector3<f64>, hi: Vector3<f64>, gravity: f64) -> DemConfi
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,
+        rotation: true,
     }
 }
 

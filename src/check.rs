@@ -1,0 +1,226 @@
+//! `granflow check SCENE`: what a scene implies, without running it: the
+//! contact time scales and the time step's margin, the fluidization
+//! velocities, the apparatus's flows, the mesh, the memory it needs and a
+//! wall-time estimate from a short timed probe of the poured batch.
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use granflow_contact::{PairProperties, Sphere, hertz_impact, rayleigh_time_step};
+use granflow_drag::SingleSphere;
+use granflow_drag::correlations::{Suspension, minimum_fluidization_wen_yu, terminal_velocity};
+
+use crate::apparatus::{self, Apparatus};
+use crate::error::SceneError;
+use crate::scene::Scene;
+use crate::simulation::Simulation;
+
+/// The impact speed the contact time is quoted at (m/s): the gas speed in
+/// a Wurster tube, the paper's stiffest case.
+pub const IMPACT_SPEED: f64 = 11.0;
+
+/// Bytes a run needs per particle (arrays, pair list of ~8 neighbours
+/// within the skin with 104 bytes each, wall histories, the coupling's
+/// weights) and per gas cell (about 45 arrays of f64 with ghosts, the
+/// multigrid hierarchy): measured orders, rounded up.
+const BYTES_PER_PARTICLE: f64 = 2_000.0;
+const BYTES_PER_CELL: f64 = 600.0;
+
+/// Physical memory of this machine (bytes), from /proc/meminfo.
+fn machine_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemTotal:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
+/// The derived values of `scene` as text; with `probe`, a timed run of a
+/// few DEM and gas steps on the poured batch estimates the wall time. A
+/// scene that needs more memory than the machine has is an error.
+pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
+    let mut o = String::new();
+    let m = &scene.material;
+    let material = granflow_contact::Material::from_shear_modulus(m.shear_modulus, m.poisson_ratio)
+        .map_err(|e| SceneError::physics("material", e))?;
+    let d = scene.max_diameter();
+    let dmin = scene
+        .sizes()
+        .iter()
+        .map(|s| s[0])
+        .fold(f64::INFINITY, f64::min);
+    let small = Sphere::new(0.5 * dmin, scene.particles.density, material)
+        .map_err(|e| SceneError::physics("particles", e))?;
+    let ray = rayleigh_time_step(&small);
+    let pair = PairProperties::particle_particle(&small, &small);
+    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
+    let dt = scene.scene.dem_dt;
+    let _ = writeln!(
+        o,
+        "scene {} ({}), {} particles, batch {:.4} kg",
+        scene.scene.name,
+        scene.scene.kind.name(),
+        scene.particles.count,
+        scene.batch_mass()
+    );
+    let _ = writeln!(o, "contact:");
+    let _ = writeln!(
+        o,
+        "  Rayleigh step            {ray:.4e} s (dem_dt = {dt:.3e} s is {:.1} % of it; the limit is 30 %)",
+        100.0 * dt / ray
+    );
+    let _ = writeln!(
+        o,
+        "  Hertz contact at {IMPACT_SPEED} m/s  {:.4e} s ({:.1} DEM steps), overlap {:.3e} m ({:.2} % of d)",
+        hz.duration,
+        hz.duration / dt,
+        hz.max_overlap,
+        100.0 * hz.max_overlap / dmin
+    );
+    let app = Apparatus::build(scene)?;
+    let rho = app.gas_density;
+    let mu = apparatus::gas_viscosity(scene)?;
+    let s = Suspension {
+        diameter: d,
+        particle_density: scene.particles.density,
+        gas_density: rho,
+        viscosity: mu,
+        gravity: 9.81,
+    };
+    let umf = minimum_fluidization_wen_yu(&s).map_err(|e| SceneError::physics("drag", e))?;
+    let ut = terminal_velocity(SingleSphere::SchillerNaumann, &s)
+        .map_err(|e| SceneError::physics("drag", e))?;
+    let _ = writeln!(
+        o,
+        "gas: air at {:.2} K, {:.0} Pa: density {rho:.4} kg/m3, viscosity {mu:.4e} Pa s",
+        scene.gas.temperature, scene.gas.pressure
+    );
+    let _ = writeln!(
+        o,
+        "  u_mf (Wen-Yu)            {umf:.3} m/s; terminal velocity (Schiller-Naumann) {ut:.2} m/s"
+    );
+    for (k, z) in app.zones.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "  plate zone {k}: r {:.4}-{:.4} m, {:.2} m/s = {:.2} u_mf, {:.5} m3/s ({:.1} m3/h), faces {:.5} m2 for {:.5} m2, porosity {}",
+            z.radii.0,
+            z.radii.1,
+            z.velocity,
+            z.velocity / umf,
+            z.flow,
+            z.flow * 3600.0,
+            z.face_area,
+            z.area,
+            z.porosity
+        );
+    }
+    let _ = writeln!(
+        o,
+        "  plate flow               {:.5} m3/s ({:.1} m3/h); nozzle {:.3e} m3/s ({:.2} m3/h) at {:.1} m/s, thrust {:.4} N over {} cells",
+        app.plate_flow(),
+        app.plate_flow() * 3600.0,
+        app.nozzle.flow,
+        app.nozzle.flow * 3600.0,
+        app.nozzle.exit_velocity,
+        app.nozzle.thrust,
+        app.nozzle.momentum_cells.len()
+    );
+    let mesh = &app.mesh;
+    let n = mesh.n();
+    let h = mesh.h();
+    let _ = writeln!(
+        o,
+        "mesh: {} x {} x {} = {} cells of {:.4} x {:.4} x {:.4} m ({:.2}, {:.2}, {:.2} d); {} blocked, {} open, {} faces closed by thin walls",
+        n[0],
+        n[1],
+        n[2],
+        mesh.cells(),
+        h.x,
+        h.y,
+        h.z,
+        h.x / d,
+        h.y / d,
+        h.z / d,
+        app.blocked_cells,
+        mesh.open_cells(),
+        app.closed_faces
+    );
+    if let Some(t) = app.tube {
+        let _ = writeln!(
+            o,
+            "draft tube: bore {:.4} m, rims at {:.4} and {:.4} m; {:.1} cells across the bore",
+            2.0 * t.inner,
+            t.bottom,
+            t.top,
+            2.0 * t.inner / h.x
+        );
+    }
+    let bytes =
+        scene.particles.count as f64 * BYTES_PER_PARTICLE + mesh.cells() as f64 * BYTES_PER_CELL;
+    let have = machine_memory();
+    let _ = writeln!(
+        o,
+        "memory: about {:.2} GB{}",
+        bytes / 1e9,
+        have.map_or(String::new(), |h| format!(
+            " of this machine's {:.1} GB",
+            h / 1e9
+        ))
+    );
+    if let Some(h) = have {
+        if bytes > 0.8 * h {
+            return Err(SceneError::value(
+                "particles.count",
+                scene.particles.count,
+                format!(
+                    "the scene needs about {:.1} GB, more than 80 % of this machine's {:.1} GB",
+                    bytes / 1e9,
+                    h / 1e9
+                ),
+            ));
+        }
+    }
+    let steps = (scene.scene.startup + scene.scene.duration) / dt;
+    let _ = writeln!(
+        o,
+        "run: {:.3e} DEM steps, {:.3e} gas steps, {:.3e} particle-steps",
+        steps,
+        steps / scene.interval() as f64,
+        steps * scene.particles.count as f64
+    );
+    if probe {
+        let mut sim = Simulation::new(scene.clone())?;
+        let k = 200usize;
+        let t = Instant::now();
+        sim.engine
+            .dem_mut()
+            .run(k)
+            .map_err(|e| SceneError::physics("dem", e))?;
+        let dem_per_step = t.elapsed().as_secs_f64() / k as f64;
+        let gas_per_step = if scene.gas.enabled {
+            sim.start_gas()?;
+            let t = Instant::now();
+            let g = 3;
+            for _ in 0..g {
+                sim.step()?;
+            }
+            let per_interval = t.elapsed().as_secs_f64() / g as f64;
+            (per_interval - scene.interval() as f64 * dem_per_step).max(0.0)
+        } else {
+            0.0
+        };
+        let est = steps * dem_per_step + steps / scene.interval() as f64 * gas_per_step;
+        let _ = writeln!(
+            o,
+            "probe (the poured, loose batch; a settled or fluidized bed has more contacts): {:.3e} particle-steps/s in the DEM, {:.3} s per gas step with coupling",
+            scene.particles.count as f64 / dem_per_step,
+            gas_per_step
+        );
+        let _ = writeln!(
+            o,
+            "estimated wall time: {:.0} s ({:.2} h), without the settling",
+            est,
+            est / 3600.0
+        );
+    }
+    Ok(o)
+}

@@ -1,0 +1,338 @@
+//! What a run writes into its output folder, every file atomically (a
+//! temporary file, then a rename: a reader never sees half a file):
+//!
+//! - `scene.resolved.toml`: the scene with every default filled in;
+//! - `timeseries.csv`: one row per `output.every` seconds ([`series`]);
+//! - `rtd.csv` (histogram of the total residence time in the spray zone,
+//!   with the unwetted fraction), `residence.csv` (per particle: residence
+//!   time, passes, deposited suspension), `cycle_times.csv` (times between
+//!   successive entries into the draft tube and into the spray zone) and
+//!   `pass_durations.csv`;
+//! - `rtd.png` (as the paper's Figs. 5 and 6) and `timeseries.png`;
+//! - `particles_NNNN.vtp`, `gas_NNNN.vti` every `output.vtk_every` seconds
+//!   with `particles.pvd` and `gas.pvd` ([`vtk`]);
+//! - `summary.json`: the run's numbers (circulation, RTD, balances, speed);
+//! - `settled.ckpt` and `checkpoint.ckpt` (see [`crate::checkpoint`]).
+
+pub mod plot;
+pub mod series;
+pub mod vtk;
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use granflow_spray::stats::{coefficient_of_variation, residence_distribution};
+use serde_json::{Map, Value, json};
+
+use crate::error::SceneError;
+use crate::simulation::Simulation;
+use series::Observation;
+
+/// Files whose presence marks a folder as holding results.
+const RESULTS: [&str; 4] = [
+    "scene.resolved.toml",
+    "timeseries.csv",
+    "checkpoint.ckpt",
+    "summary.json",
+];
+
+/// The output folder of a run and what it has collected.
+#[derive(Debug)]
+pub struct Output {
+    /// The folder.
+    pub dir: PathBuf,
+    /// Time series rows so far.
+    pub rows: Vec<Observation>,
+    particle_files: Vec<(f64, String)>,
+    gas_files: Vec<(f64, String)>,
+}
+
+/// Write `bytes` to `dir/name` atomically.
+pub fn write_file(dir: &Path, name: &str, bytes: &[u8]) -> Result<(), SceneError> {
+    let path = dir.join(name);
+    crate::write_atomically(&path, bytes).map_err(|e| SceneError::Io {
+        file: path.display().to_string(),
+        message: format!("cannot write: {e}"),
+    })
+}
+
+impl Output {
+    /// The folder `dir`, or a new numbered one under `./granflow-out/`
+    /// (`001-wurster`, `002-wurster`, ...: a run never overwrites another).
+    /// A given folder that holds results is refused unless `force`.
+    pub fn prepare(dir: Option<&Path>, name: &str, force: bool) -> Result<Self, SceneError> {
+        let dir = match dir {
+            Some(d) => {
+                if let Some(f) = RESULTS.iter().find(|f| d.join(f).exists()) {
+                    if !force {
+                        return Err(SceneError::OutputExists {
+                            dir: d.display().to_string(),
+                            what: f.to_string(),
+                        });
+                    }
+                }
+                d.to_path_buf()
+            }
+            None => {
+                let base = Path::new("granflow-out");
+                let mut k = 1;
+                loop {
+                    let d = base.join(format!("{k:03}-{name}"));
+                    if !d.exists() {
+                        break d;
+                    }
+                    k += 1;
+                }
+            }
+        };
+        std::fs::create_dir_all(&dir).map_err(|e| SceneError::Io {
+            file: dir.display().to_string(),
+            message: format!("cannot create the output folder: {e}"),
+        })?;
+        Ok(Self {
+            dir,
+            rows: Vec::new(),
+            particle_files: Vec::new(),
+            gas_files: Vec::new(),
+        })
+    }
+
+    /// Write a file into the folder atomically.
+    pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), SceneError> {
+        write_file(&self.dir, name, bytes)
+    }
+
+    /// `timeseries.csv` of the rows so far.
+    pub fn write_series(&self) -> Result<(), SceneError> {
+        let mut s = String::from(Observation::HEADER);
+        s.push('\n');
+        for r in &self.rows {
+            s.push_str(&r.csv());
+            s.push('\n');
+        }
+        self.write("timeseries.csv", s.as_bytes())
+    }
+
+    /// One VTK frame of particles (and gas), and the `.pvd` collections.
+    pub fn write_vtk(&mut self, sim: &Simulation) -> Result<(), SceneError> {
+        let k = self.particle_files.len();
+        let name = format!("particles_{k:04}.vtp");
+        self.write(&name, &vtk::particles_vtp(sim))?;
+        self.particle_files.push((sim.time, name));
+        self.write("particles.pvd", &vtk::pvd(&self.particle_files))?;
+        if let Some(g) = sim.gas() {
+            let name = format!("gas_{k:04}.vti");
+            self.write(&name, &vtk::gas_vti(g))?;
+            self.gas_files.push((sim.time, name));
+            self.write("gas.pvd", &vtk::pvd(&self.gas_files))?;
+        }
+        Ok(())
+    }
+
+    /// The end-of-run files: residence and cycle tables, plots, summary.
+    pub fn finish(&self, sim: &Simulation, wall_s: f64, rate: f64) -> Result<Value, SceneError> {
+        self.write_series()?;
+        let stats_time = (sim.time - sim.scene.scene.startup).max(0.0);
+        let mut summary = Map::new();
+        summary.insert("scene".into(), json!(sim.scene.scene.name));
+        summary.insert("kind".into(), json!(sim.scene.scene.kind.name()));
+        summary.insert("particles".into(), json!(sim.dem().particles.len()));
+        summary.insert(
+            "particles_in_scene".into(),
+            json!(sim.scene.particles.count),
+        );
+        summary.insert("settle_time_s".into(), json!(sim.settle_time));
+        summary.insert("coupled_time_s".into(), json!(sim.time));
+        summary.insert("statistics_time_s".into(), json!(stats_time));
+        summary.insert("wall_s".into(), json!(wall_s));
+        summary.insert("particle_steps_per_s".into(), json!(rate));
+        let stages: Map<String, Value> = sim
+            .timers
+            .list()
+            .iter()
+            .map(|(k, v)| (k.to_string(), json!(v)))
+            .collect();
+        summary.insert("stage_wall_s".into(), Value::Object(stages));
+        let after: Vec<&Observation> = self
+            .rows
+            .iter()
+            .filter(|r| r.time >= sim.scene.scene.startup - 1e-9)
+            .collect();
+        let mean = |f: &dyn Fn(&Observation) -> f64| {
+            if after.is_empty() {
+                0.0
+            } else {
+                after.iter().map(|r| f(r)).sum::<f64>() / after.len() as f64
+            }
+        };
+        summary.insert(
+            "mean_dp_over_weight".into(),
+            json!(mean(&|r| r.dp_over_weight)),
+        );
+        summary.insert("mean_bed_height_m".into(), json!(mean(&|r| r.bed_height)));
+        summary.insert(
+            "max_gas_balance_residual".into(),
+            json!(
+                self.rows
+                    .iter()
+                    .map(|r| r.gas_residual.abs())
+                    .fold(0.0, f64::max)
+            ),
+        );
+        if sim.apparatus.tube.is_some() {
+            let n = sim.dem().particles.len() as f64;
+            summary.insert("mean_tube_vz_m_s".into(), json!(mean(&|r| r.tube_vz)));
+            summary.insert("mean_annulus_vz_m_s".into(), json!(mean(&|r| r.annulus_vz)));
+            summary.insert("mean_tube_flux_kg_s".into(), json!(mean(&|r| r.tube_flux)));
+            summary.insert(
+                "mean_fraction_in_tube".into(),
+                json!(mean(&|r| r.in_tube as f64 / n)),
+            );
+        }
+        let mut cycles = String::from("source,cycle_time_s\n");
+        if let Some(t) = &sim.tube_tracker {
+            let c = t.cycle_times();
+            for v in c {
+                let _ = writeln!(cycles, "tube,{v:.6}");
+            }
+            summary.insert(
+                "tube_entries".into(),
+                json!(t.cycle_times().len() + t.total_times().iter().filter(|&&x| x > 0.0).count()),
+            );
+            summary.insert("tube_cycles".into(), json!(c.len()));
+            summary.insert("mean_tube_cycle_s".into(), json!(mean_of(c)));
+            summary.insert("median_tube_cycle_s".into(), json!(median(c)));
+            let wet = t.total_times().iter().filter(|&&x| x > 0.0).count();
+            summary.insert(
+                "fraction_through_tube".into(),
+                json!(wet as f64 / t.total_times().len().max(1) as f64),
+            );
+        }
+        if let Some(s) = &sim.spray {
+            let times = s.tracker.total_times();
+            for v in s.tracker.cycle_times() {
+                let _ = writeln!(cycles, "spray,{v:.6}");
+            }
+            let mut passes = String::from("pass_duration_s\n");
+            for v in s.tracker.pass_durations() {
+                let _ = writeln!(passes, "{v:.6}");
+            }
+            self.write("pass_durations.csv", passes.as_bytes())?;
+            let mut per = String::from("id,residence_time_s,passes,deposited_kg\n");
+            for (id, t) in times.iter().enumerate() {
+                let _ = writeln!(
+                    per,
+                    "{id},{t:.6},{},{:.6e}",
+                    s.tracker.passes()[id],
+                    s.deposited[id]
+                );
+            }
+            self.write("residence.csv", per.as_bytes())?;
+            if stats_time > 0.0 {
+                let rtd = residence_distribution(times, stats_time, sim.scene.output.rtd_bins)
+                    .map_err(|e| SceneError::physics("residence distribution", e))?;
+                let h = &rtd.histogram;
+                let mut csv = format!(
+                    "# residence-time distribution in the spray zone after {stats_time:.4} s; unwetted fraction {:.5}; largest fraction of time {:.5}\nbin_low_s,bin_high_s,particles\n",
+                    rtd.unwetted_fraction, rtd.max_fraction_of_time
+                );
+                for (k, c) in h.counts().iter().enumerate() {
+                    let lo = h.centre(k) - 0.5 * h.width();
+                    let _ = writeln!(csv, "{lo:.6},{:.6},{c}", lo + h.width());
+                }
+                self.write("rtd.csv", csv.as_bytes())?;
+                let wet: Vec<f64> = times.iter().copied().filter(|t| *t > 0.0).collect();
+                summary.insert("unwetted_fraction".into(), json!(rtd.unwetted_fraction));
+                summary.insert(
+                    "max_fraction_of_time".into(),
+                    json!(rtd.max_fraction_of_time),
+                );
+                summary.insert("mean_residence_s".into(), json!(mean_of(&wet)));
+                summary.insert(
+                    "residence_cv".into(),
+                    json!(coefficient_of_variation(times)),
+                );
+                summary.insert(
+                    "coating_cv".into(),
+                    json!(coefficient_of_variation(&s.deposited)),
+                );
+                let min_count = (0.02 * times.len() as f64).max(3.0) as u64;
+                summary.insert("rtd_peaks_s".into(), json!(h.peaks(min_count)));
+                summary.insert(
+                    "mean_pass_duration_s".into(),
+                    json!(mean_of(s.tracker.pass_durations())),
+                );
+                summary.insert(
+                    "mean_passes".into(),
+                    json!(
+                        s.tracker
+                            .passes()
+                            .iter()
+                            .map(|&p| f64::from(p))
+                            .sum::<f64>()
+                            / times.len().max(1) as f64
+                    ),
+                );
+                if sim.scene.output.plots {
+                    let unwetted = times.len() - wet.len();
+                    plot::rtd_png(
+                        &self.dir.join("rtd.png"),
+                        &format!(
+                            "{}: residence time in the spray zone after {stats_time:.2} s",
+                            sim.scene.scene.name
+                        ),
+                        h.width(),
+                        h.counts(),
+                        unwetted,
+                        times.len(),
+                    )
+                    .map_err(|e| SceneError::Io {
+                        file: "rtd.png".into(),
+                        message: e,
+                    })?;
+                }
+            }
+            summary.insert("liquid_sprayed_kg".into(), json!(s.totals.sprayed));
+            summary.insert("liquid_deposited_kg".into(), json!(s.totals.deposited));
+            summary.insert("liquid_overspray_kg".into(), json!(s.totals.overspray));
+            summary.insert("liquid_imbalance_kg".into(), json!(s.totals.imbalance()));
+            summary.insert(
+                "mean_spray_cycle_s".into(),
+                json!(mean_of(s.tracker.cycle_times())),
+            );
+        }
+        self.write("cycle_times.csv", cycles.as_bytes())?;
+        if sim.scene.output.plots && !self.rows.is_empty() {
+            plot::series_png(
+                &self.dir.join("timeseries.png"),
+                &sim.scene.scene.name,
+                &self.rows,
+            )
+            .map_err(|e| SceneError::Io {
+                file: "timeseries.png".into(),
+                message: e,
+            })?;
+        }
+        let v = Value::Object(summary);
+        let text = serde_json::to_string_pretty(&v).unwrap_or_default();
+        self.write("summary.json", text.as_bytes())?;
+        Ok(v)
+    }
+}
+
+fn mean_of(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        0.0
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+fn median(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    s[s.len() / 2]
+}

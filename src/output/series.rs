@@ -1,0 +1,163 @@
+//! The time series of a run: one row per `output.every` seconds.
+
+use std::f64::consts::PI;
+
+use crate::apparatus;
+use crate::simulation::Simulation;
+
+/// One row of `timeseries.csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Observation {
+    /// Coupled time (s).
+    pub time: f64,
+    /// Pressure drop over the bed (Pa).
+    pub pressure_drop: f64,
+    /// It over the bed's weight per plate area (buoyancy deducted).
+    pub dp_over_weight: f64,
+    /// Bed height: the 95th percentile of particle centre heights (m).
+    pub bed_height: f64,
+    /// Particles in the spray zone.
+    pub in_spray_zone: usize,
+    /// Particles in the draft tube's bore.
+    pub in_tube: usize,
+    /// Their mean vertical velocity (m/s).
+    pub tube_vz: f64,
+    /// Mean vertical velocity of the particles outside the tube's radius
+    /// (the annulus) (m/s).
+    pub annulus_vz: f64,
+    /// Solids flux up the tube, `sum m v_z / L` over its particles (kg/s).
+    pub tube_flux: f64,
+    /// Particle volume held by the eps clamp (m3).
+    pub clamped_volume: f64,
+    /// Suspension sprayed so far (kg).
+    pub sprayed: f64,
+    /// Deposited so far (kg).
+    pub deposited: f64,
+    /// Overspray so far (kg).
+    pub overspray: f64,
+    /// Relative residual of the last gas step's volume balance.
+    pub gas_residual: f64,
+    /// Gas sub-steps of the last step.
+    pub substeps: u32,
+    /// Pressure iterations of the last step.
+    pub pressure_iterations: usize,
+    /// Wall time of the run so far (s).
+    pub wall_s: f64,
+    /// Particle-steps per second since the gas started.
+    pub particle_steps_per_s: f64,
+}
+
+impl Observation {
+    /// The CSV header.
+    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s";
+
+    /// The row.
+    pub fn csv(&self) -> String {
+        format!(
+            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e}",
+            self.time,
+            self.pressure_drop,
+            self.dp_over_weight,
+            self.bed_height,
+            self.in_spray_zone,
+            self.in_tube,
+            self.tube_vz,
+            self.annulus_vz,
+            self.tube_flux,
+            self.clamped_volume,
+            self.sprayed,
+            self.deposited,
+            self.overspray,
+            self.gas_residual,
+            self.substeps,
+            self.pressure_iterations,
+            self.wall_s,
+            self.particle_steps_per_s
+        )
+    }
+}
+
+/// The bed's weight per plate area less buoyancy (Pa).
+pub fn weight_per_area(sim: &Simulation) -> f64 {
+    let p = &sim.dem().particles;
+    let rho_g = sim.apparatus.gas_density;
+    let rho_p = sim.scene.particles.density;
+    let m: f64 = p.mass.iter().sum();
+    let area = PI * sim.scene.chamber_radius(0.0).powi(2);
+    m * (1.0 - rho_g / rho_p) * 9.81 / area
+}
+
+/// Observe the simulation now.
+pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Observation {
+    let p = &sim.dem().particles;
+    let n = p.len();
+    let mut z: Vec<f64> = p.position.iter().map(|x| x.z).collect();
+    let k = ((0.95 * n as f64) as usize).min(n.saturating_sub(1));
+    let bed_height = if n > 0 {
+        *z.select_nth_unstable_by(k, f64::total_cmp).1
+    } else {
+        0.0
+    };
+    let (mut in_tube, mut vz_tube, mut flux) = (0usize, 0.0, 0.0);
+    let (mut n_ann, mut vz_ann) = (0usize, 0.0);
+    if let Some(t) = sim.apparatus.tube {
+        let len = t.top - t.bottom;
+        for i in 0..n {
+            let x = &p.position[i];
+            let vz = p.velocity[i].z;
+            if t.contains(x) {
+                in_tube += 1;
+                vz_tube += vz;
+                flux += p.mass[i] * vz / len;
+            } else if x.x * x.x + x.y * x.y > t.outer * t.outer && x.z < t.top {
+                n_ann += 1;
+                vz_ann += vz;
+            }
+        }
+    }
+    let (dp, residual) = match sim.gas() {
+        Some(g) => (
+            apparatus::bed_pressure_drop(g),
+            sim.last.gas.relative_residual(),
+        ),
+        None => (0.0, 0.0),
+    };
+    let w = weight_per_area(sim);
+    let (sprayed, deposited, overspray, in_zone) =
+        sim.spray.as_ref().map_or((0.0, 0.0, 0.0, 0), |s| {
+            (
+                s.totals.sprayed,
+                s.totals.deposited,
+                s.totals.overspray,
+                s.in_zone,
+            )
+        });
+    Observation {
+        time: sim.time,
+        pressure_drop: dp,
+        dp_over_weight: if w > 0.0 { dp / w } else { 0.0 },
+        bed_height,
+        in_spray_zone: in_zone,
+        in_tube,
+        tube_vz: if in_tube > 0 {
+            vz_tube / in_tube as f64
+        } else {
+            0.0
+        },
+        annulus_vz: if n_ann > 0 {
+            vz_ann / n_ann as f64
+        } else {
+            0.0
+        },
+        tube_flux: flux,
+        clamped_volume: sim.last.clamped_volume,
+        sprayed,
+        deposited,
+        overspray,
+        gas_residual: residual,
+        substeps: sim.last.substeps,
+        pressure_iterations: sim.last.pressure_iterations,
+        wall_s,
+        particle_steps_per_s,
+    }
+}

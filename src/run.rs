@@ -1,0 +1,328 @@
+//! The run loop: output folder, filling and settling (or a restart from a
+//! checkpoint), the coupled intervals with a progress bar (plain lines
+//! when not on a terminal), the time series, VTK frames and checkpoints,
+//! a clean stop on Ctrl-C (a checkpoint written), and a stop with the
+//! reason when the run blows up (the last good checkpoint kept).
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use serde_json::Value;
+
+use crate::checkpoint;
+use crate::error::SceneError;
+use crate::output::{Output, series};
+use crate::scene::Scene;
+use crate::simulation::Simulation;
+
+/// Set to stop a run at the end of its present interval (with a
+/// checkpoint); the command line sets it on Ctrl-C.
+pub static STOP: AtomicBool = AtomicBool::new(false);
+
+/// How a run is asked for.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// The output folder (default: a new numbered one under
+    /// `./granflow-out/`).
+    pub out: Option<PathBuf>,
+    /// Write into a folder that holds results.
+    pub force: bool,
+    /// Continue from this checkpoint (a settled bed or a run's).
+    pub restart: Option<PathBuf>,
+    /// Print nothing but errors.
+    pub quiet: bool,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Ending {
+    /// It reached the scene's end.
+    Finished,
+    /// It was stopped (Ctrl-C); the checkpoint continues it.
+    Stopped,
+}
+
+/// What a run did.
+#[derive(Debug, Clone)]
+pub struct RunReport {
+    /// The output folder.
+    pub dir: PathBuf,
+    /// How it ended.
+    pub ending: Ending,
+    /// The summary written to `summary.json`.
+    pub summary: Value,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+struct Reporter {
+    bar: Option<ProgressBar>,
+    quiet: bool,
+    last_line: Instant,
+}
+
+impl Reporter {
+    fn new(quiet: bool, len: u64) -> Self {
+        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
+            let b = ProgressBar::new(len);
+            b.set_style(
+                ProgressStyle::with_template("{bar:30} {percent:>3}% {msg} ETA {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            b
+        });
+        Self {
+            bar,
+            quiet,
+            last_line: Instant::now(),
+        }
+    }
+
+    fn line(&self, s: &str) {
+        if self.quiet {
+            return;
+        }
+        match &self.bar {
+            Some(b) => b.println(s),
+            None => eprintln!("{s}"),
+        }
+    }
+
+    fn update(&mut self, pos: u64, len: u64, msg: String) {
+        if let Some(b) = &self.bar {
+            b.set_position(pos);
+            b.set_message(msg);
+        } else if !self.quiet && (self.last_line.elapsed().as_secs_f64() > 10.0 || pos == len) {
+            eprintln!("{:>5.1} % {msg}", 100.0 * pos as f64 / len.max(1) as f64);
+            self.last_line = Instant::now();
+        }
+    }
+
+    fn done(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Run `scene` with `opts`.
+pub fn run(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(scene.scene.threads)
+        .build()
+        .map_err(|e| SceneError::value("scene.threads", scene.scene.threads, e.to_string()))?;
+    pool.install(|| run_in_pool(scene, opts))
+}
+
+fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError> {
+    let wall = Instant::now();
+    let mut out = Output::prepare(opts.out.as_deref(), &scene.scene.name, opts.force)?;
+    let resolved = scene.resolved_toml();
+    out.write("scene.resolved.toml", resolved.as_bytes())?;
+    let interval_s = scene.scene.gas_dt;
+    let end = scene.scene.startup + scene.scene.duration;
+    let total = (end / interval_s).round() as u64;
+    let mut rep = Reporter::new(opts.quiet, total);
+    rep.line(&format!(
+        "granflow run: scene {} ({}), output {}",
+        scene.scene.name,
+        scene.scene.kind.name(),
+        out.dir.display()
+    ));
+    if !opts.quiet {
+        for l in resolved.lines() {
+            rep.line(&format!("  {l}"));
+        }
+    }
+    let mut sim = match &opts.restart {
+        Some(path) => {
+            let s = checkpoint::read(path, scene.clone())?;
+            rep.line(&format!(
+                "restarted from {} at t = {:.5} s ({})",
+                path.display(),
+                s.time,
+                if s.coupled() {
+                    "coupled"
+                } else {
+                    "settled bed"
+                }
+            ));
+            s
+        }
+        None => {
+            let mut s = Simulation::new(scene.clone())?;
+            rep.line(&format!(
+                "poured {} particles ({:.3} kg); settling ...",
+                s.dem().particles.len(),
+                scene.batch_mass()
+            ));
+            let settled = s.settle(|t, v| {
+                if !opts.quiet && (t * 1e3).round() as u64 % 50 == 0 {
+                    eprintln!("  settling t = {t:.3} s, rms speed {v:.2e} m/s");
+                }
+            })?;
+            rep.line(&format!(
+                "settled after {settled:.3} s (rms speed {:.2e} m/s)",
+                s.rms_speed()
+            ));
+            checkpoint::write(&s, &out.dir.join("settled.ckpt"))?;
+            s
+        }
+    };
+    sim.start_gas()?;
+    let steps_at_start = sim.particle_steps();
+    let run_start = Instant::now();
+    let every = scene.output.every;
+    let mut next_row = (sim.time / every).floor() * every;
+    let vtk_every = scene.output.vtk_every;
+    let mut next_vtk = if vtk_every > 0.0 {
+        (sim.time / vtk_every).ceil() * vtk_every
+    } else {
+        f64::INFINITY
+    };
+    let ckpt_every = scene.restart.every;
+    let mut next_ckpt = if ckpt_every > 0.0 {
+        (sim.time / ckpt_every).floor() * ckpt_every + ckpt_every
+    } else {
+        f64::INFINITY
+    };
+    let ckpt_path = out.dir.join("checkpoint.ckpt");
+    let half = 0.5 * interval_s;
+    let rate = |sim: &Simulation| {
+        let w = run_start.elapsed().as_secs_f64();
+        if w > 0.0 {
+            (sim.particle_steps() - steps_at_start) / w
+        } else {
+            0.0
+        }
+    };
+    let mut ending = Ending::Finished;
+    if vtk_every > 0.0 && sim.time <= half {
+        out.write_vtk(&sim)?;
+    }
+    while sim.time < end - half {
+        if STOP.load(Ordering::Relaxed) {
+            ending = Ending::Stopped;
+            break;
+        }
+        if let Err(e) = sim.step() {
+            rep.done();
+            return Err(blow_up(&sim, e.to_string(), &ckpt_path, &out));
+        }
+        if let Some(why) = check_limits(&sim) {
+            rep.done();
+            return Err(blow_up(&sim, why, &ckpt_path, &out));
+        }
+        if sim.time >= next_row - half {
+            out.rows.push(series::observe(
+                &sim,
+                wall.elapsed().as_secs_f64(),
+                rate(&sim),
+            ));
+            next_row += every;
+        }
+        if sim.time >= next_vtk - half {
+            out.write_vtk(&sim)?;
+            next_vtk += vtk_every;
+        }
+        if sim.time >= next_ckpt - half {
+            checkpoint::write(&sim, &ckpt_path)?;
+            out.write_series()?;
+            next_ckpt += ckpt_every;
+        }
+        let pos = (sim.time / interval_s).round() as u64;
+        let zone = sim.spray.as_ref().map_or(0, |s| s.in_zone);
+        rep.update(
+            pos,
+            total,
+            format!(
+                "t = {:.4} s, {:.2e} particle-steps/s, {zone} in spray zone",
+                sim.time,
+                rate(&sim)
+            ),
+        );
+    }
+    rep.done();
+    checkpoint::write(&sim, &ckpt_path)?;
+    let wall_s = wall.elapsed().as_secs_f64();
+    let summary = out.finish(&sim, wall_s, rate(&sim))?;
+    rep.line(&format!(
+        "{} at t = {:.4} s after {wall_s:.1} s wall ({:.3e} particle-steps/s); results in {}",
+        match ending {
+            Ending::Finished => "finished",
+            Ending::Stopped => "stopped (continue with --restart checkpoint.ckpt)",
+        },
+        sim.time,
+        rate(&sim),
+        out.dir.display()
+    ));
+    Ok(RunReport {
+        dir: out.dir.clone(),
+        ending,
+        summary,
+        wall_s,
+    })
+}
+
+/// The reason a run must stop, if any: a particle faster than the limit
+/// (or not finite), the eps clamp holding more than its share.
+fn check_limits(sim: &Simulation) -> Option<String> {
+    let vmax = sim.scene.limits.max_speed;
+    let p = &sim.dem().particles;
+    let bad = p
+        .velocity
+        .par_iter()
+        .zip(p.position.par_iter())
+        .position_first(|(v, x)| !(v.norm() <= vmax) || !x.iter().all(|c| c.is_finite()));
+    if let Some(i) = bad {
+        let (v, x) = (p.velocity[i], p.position[i]);
+        return Some(
+            if v.iter().all(|c| c.is_finite()) && x.iter().all(|c| c.is_finite()) {
+                format!(
+                    "particle {} moves at {:.3} m/s, above limits.max_speed = {vmax} m/s (at [{:.4}, {:.4}, {:.4}] m)",
+                    p.id[i],
+                    v.norm(),
+                    x.x,
+                    x.y,
+                    x.z
+                )
+            } else {
+                format!(
+                    "particle {} has a non-finite state (velocity {v:?}, position {x:?})",
+                    p.id[i]
+                )
+            },
+        );
+    }
+    let volume: f64 = p
+        .radius
+        .iter()
+        .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+        .sum();
+    let share = sim.last.clamped_volume / volume.max(f64::MIN_POSITIVE);
+    if share > sim.scene.limits.max_clamp_share {
+        return Some(format!(
+            "the eps clamp holds {:.2} % of the particle volume, above limits.max_clamp_share = {}",
+            100.0 * share,
+            sim.scene.limits.max_clamp_share
+        ));
+    }
+    None
+}
+
+fn blow_up(sim: &Simulation, why: String, ckpt: &Path, out: &Output) -> SceneError {
+    let _ = out.write_series();
+    let kept = if ckpt.exists() {
+        format!("; the last good checkpoint is {}", ckpt.display())
+    } else {
+        "; no checkpoint was written before (the settled bed is settled.ckpt)".to_string()
+    };
+    SceneError::BlowUp {
+        time: sim.time,
+        why: format!("{why}{kept}"),
+    }
+}
