@@ -508,6 +508,7 @@ impl Simulation {
         let interval = self.scene.interval();
         let every = self.scene.spray.sample_every as u64;
         let coupled = self.coupled();
+        let tracking = self.spray.is_some() || self.tube_tracker.is_some();
         if coupled {
             self.ramp_inlet()?;
             let t = Instant::now();
@@ -523,13 +524,15 @@ impl Simulation {
             let t = Instant::now();
             self.dem_step()?;
             self.timers.dem += t.elapsed().as_secs_f64();
-            if self.dem_steps.is_multiple_of(every) && self.statistics_on() {
+            if tracking && self.dem_steps.is_multiple_of(every) && self.statistics_on() {
                 let t = Instant::now();
                 self.sample_zones()?;
                 self.timers.spray_zone += t.elapsed().as_secs_f64();
-                let t = Instant::now();
-                self.deposit()?;
-                self.timers.deposition += t.elapsed().as_secs_f64();
+                if self.spray.is_some() {
+                    let t = Instant::now();
+                    self.deposit()?;
+                    self.timers.deposition += t.elapsed().as_secs_f64();
+                }
             }
         }
         if coupled {

@@ -1,0 +1,226 @@
+//! `granflow run` and `granflow check` end to end: the output folder and
+//! its files, the refusals (exit code 2), the restart from a run's
+//! checkpoint, the quick forms of the paper's two scenes, and ParaView's
+//! reader on the VTK files where pvpython is installed.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn granflow(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_granflow"))
+        .args(args)
+        .output()
+        .expect("granflow runs")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("granflow-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn summary(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+    serde_json::from_str(&text).expect("summary is JSON")
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+#[test]
+fn tiny_run_writes_its_outputs_and_restarts() {
+    let dir = temp("tiny");
+    let d = dir.to_str().unwrap();
+    let o = granflow(&["run", "tests/data/tiny_wurster.toml", "--out", d, "--quiet"]);
+    assert!(o.status.success(), "{}", text(&o));
+    for f in [
+        "scene.resolved.toml",
+        "timeseries.csv",
+        "rtd.csv",
+        "residence.csv",
+        "cycle_times.csv",
+        "pass_durations.csv",
+        "rtd.png",
+        "timeseries.png",
+        "particles.pvd",
+        "gas.pvd",
+        "particles_0000.vtp",
+        "gas_0000.vti",
+        "summary.json",
+        "settled.ckpt",
+        "checkpoint.ckpt",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+    let s = summary(&dir);
+    assert_eq!(s["particles"], 300);
+    assert!(s["liquid_imbalance_kg"].as_f64().unwrap().abs() < 1e-15);
+    assert!(s["max_gas_balance_residual"].as_f64().unwrap() < 1e-6);
+    let series = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    assert!(series.lines().count() >= 4, "{series}");
+    // The resolved scene parses back to the same scene.
+    let resolved = std::fs::read_to_string(dir.join("scene.resolved.toml")).unwrap();
+    let again = granflow::Scene::load(&resolved, "resolved").expect("the echo is a valid scene");
+    assert_eq!(again.particles.count, 300);
+    // A folder that holds results is refused without --force.
+    let o = granflow(&["run", "tests/data/tiny_wurster.toml", "--out", d, "--quiet"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("already holds results"), "{}", text(&o));
+    // The run continues from its checkpoint into a new folder.
+    let more = temp("tiny-more");
+    let ck = dir.join("checkpoint.ckpt");
+    let o = granflow(&[
+        "run",
+        "tests/data/tiny_wurster.toml",
+        "--duration",
+        "0.006",
+        "--restart",
+        ck.to_str().unwrap(),
+        "--out",
+        more.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!((summary(&more)["coupled_time_s"].as_f64().unwrap() - 0.006).abs() < 1e-9);
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&more);
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_key() {
+    let dir = temp("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("bad.toml");
+    let tiny = std::fs::read_to_string("tests/data/tiny_wurster.toml").unwrap();
+    std::fs::write(&scene, tiny.replace("diameter = 3.0e-3", "diameter = 3.0")).unwrap();
+    let o = granflow(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("particles.diameter"), "{}", text(&o));
+    let o = granflow(&["check", scene.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = granflow(&["run", "no-such-scene.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("no-such-scene.toml"));
+    let junk = dir.join("junk.ckpt");
+    std::fs::write(&junk, b"GRANFLOW\x01\x00\x00\x00trunc").unwrap();
+    let o = granflow(&[
+        "run",
+        "tests/data/tiny_wurster.toml",
+        "--restart",
+        junk.to_str().unwrap(),
+        "--out",
+        dir.join("o2").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("junk.ckpt"), "{}", text(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn check_prints_the_derived_values() {
+    for scene in ["scenes/wurster.toml", "scenes/top_spray.toml"] {
+        let o = granflow(&["check", scene, "--no-probe"]);
+        assert!(o.status.success(), "{}", text(&o));
+        let t = text(&o);
+        for k in ["Rayleigh step", "u_mf", "plate flow", "mesh:", "memory:"] {
+            assert!(t.contains(k), "{scene}: {k} missing in {t}");
+        }
+    }
+}
+
+/// The pipeline forms (`--quick`: 0.02 s of start-up and of statistics
+/// after a settle of at most 0.1 s) of the two quick scenes.
+#[test]
+fn quick_scenes_run_end_to_end() {
+    for (scene, tube) in [
+        ("scenes/wurster_quick.toml", true),
+        ("scenes/top_spray_quick.toml", false),
+    ] {
+        let dir = temp(scene.rsplit('/').next().unwrap());
+        let o = granflow(&[
+            "run",
+            scene,
+            "--quick",
+            "--out",
+            dir.to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert!(o.status.success(), "{scene}: {}", text(&o));
+        let s = summary(&dir);
+        assert_eq!(s["particles"], 6000, "{scene}");
+        assert!(
+            s["liquid_imbalance_kg"].as_f64().unwrap().abs()
+                <= 1e-12 * s["liquid_sprayed_kg"].as_f64().unwrap()
+        );
+        assert!(
+            s["max_gas_balance_residual"].as_f64().unwrap() < 1e-6,
+            "{scene}: {s}"
+        );
+        assert_eq!(s.get("mean_tube_flux_kg_s").is_some(), tube);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// ParaView's own reader opens the files: array names and counts. Skipped
+/// (with the reason printed) where pvpython is not installed (Debian's
+/// `paraview` package has it).
+#[test]
+fn paraview_reads_the_vtk_files() {
+    if Command::new("pvpython").arg("--version").output().is_err() {
+        eprintln!("skipped: pvpython not found (apt-get install paraview)");
+        return;
+    }
+    let dir = temp("pv");
+    let o = granflow(&[
+        "run",
+        "tests/data/tiny_wurster.toml",
+        "--out",
+        dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let script = format!(
+        r#"
+from paraview.simple import *
+p = PVDReader(FileName=r"{d}/particles.pvd"); p.UpdatePipeline()
+di = p.GetDataInformation()
+print("points", di.GetNumberOfPoints())
+print("point arrays", sorted(p.PointData.keys()))
+g = PVDReader(FileName=r"{d}/gas.pvd"); g.UpdatePipeline()
+print("cells", g.GetDataInformation().GetNumberOfCells())
+print("cell arrays", sorted(g.CellData.keys()))
+"#,
+        d = dir.display()
+    );
+    let o = Command::new("pvpython")
+        .args(["-c", &script])
+        .output()
+        .expect("pvpython runs");
+    let t = text(&o);
+    assert!(o.status.success(), "{t}");
+    assert!(t.contains("points 300"), "{t}");
+    for a in [
+        "'id'",
+        "'radius'",
+        "'velocity'",
+        "'residence_time'",
+        "'passes'",
+        "'liquid'",
+        "'eps'",
+        "'p'",
+        "'u'",
+    ] {
+        assert!(t.contains(a), "{a} missing: {t}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
