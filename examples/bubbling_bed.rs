@@ -6,7 +6,8 @@
 //! pressure drop over the weight every 0.1 s, and at the end the time split
 //! between DEM, coupling and gas.
 //!
-//! `cargo run --release --example bubbling_bed -- [N] [SECONDS]`
+//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [every-step|frozen]`
+//! (the last: how often the drag law is evaluated)
 
 use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
 use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
@@ -22,6 +23,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let seconds: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2.0);
+    let drag_update = match args.get(3).map(|s| s.as_str()) {
+        Some("frozen") => granflow_coupling::DragUpdate::Frozen,
+        _ => granflow_coupling::DragUpdate::EveryStep,
+    };
     let (r, rho_p) = (1.5e-3, 1500.0);
     let (w, l, h) = (0.108, 0.3, 0.006);
     let mut walls = WallSet::new();
@@ -105,6 +110,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         void_fraction: VoidFraction::Divided,
         eps_min: 0.3,
         interval,
+        drag_update,
     };
     let mut c = Coupling::new(dem, gas, cfg)?;
     let weight = n as f64 * vp * (rho_p - gcfg.density) * 9.81 / (w * w);

@@ -454,6 +454,7 @@ impl Simulation {
             void_fraction: self.scene.gas.void_fraction.method(),
             eps_min: self.scene.gas.eps_min,
             interval: self.scene.interval(),
+            drag_update: self.scene.gas.drag_update.update(),
         }
     }
 

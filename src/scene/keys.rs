@@ -146,6 +146,27 @@ impl DragKey {
     }
 }
 
+/// `gas.drag_update`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DragUpdateKey {
+    /// The law every DEM step.
+    #[default]
+    EveryStep,
+    /// The law once per gas step, the force following the velocity.
+    Frozen,
+}
+
+impl DragUpdateKey {
+    /// The coupling's choice.
+    pub fn update(&self) -> granflow_coupling::DragUpdate {
+        match self {
+            DragUpdateKey::EveryStep => granflow_coupling::DragUpdate::EveryStep,
+            DragUpdateKey::Frozen => granflow_coupling::DragUpdate::Frozen,
+        }
+    }
+}
+
 /// `gas.model`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum ModelKey {

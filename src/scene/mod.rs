@@ -212,6 +212,10 @@ pub struct GasSection {
     /// Drag law.
     #[serde(default)]
     pub drag: DragKey,
+    /// Evaluate the drag law every DEM step, or once per gas step with the
+    /// force following the particle's velocity.
+    #[serde(default)]
+    pub drag_update: DragUpdateKey,
     /// Model A or B.
     #[serde(default)]
     pub model: ModelKey,
@@ -247,6 +251,7 @@ impl Default for GasSection {
             flow_rate: None,
             flow_conditions: FlowConditions::default(),
             drag: DragKey::default(),
+            drag_update: DragUpdateKey::default(),
             model: ModelKey::default(),
             void_fraction: VoidFractionKey::default(),
             eps_min: d_eps_min(),

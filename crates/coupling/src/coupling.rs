@@ -13,6 +13,19 @@ use rayon::prelude::*;
 use crate::error::CouplingError;
 use crate::void_fraction::{VoidFraction, VoidFractionField, compute};
 
+/// How often the drag law is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DragUpdate {
+    /// The law with each particle's present velocity at every DEM step.
+    #[default]
+    EveryStep,
+    /// The law once per interval: each particle's coefficient `V k(slip)`
+    /// at the interval's start, the force `V k (u_g - v)` then following
+    /// its velocity every step (the slip's effect on `k` is frozen, as the
+    /// gas is).
+    Frozen,
+}
+
 /// What a coupled run uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CouplingConfig {
@@ -26,6 +39,8 @@ pub struct CouplingConfig {
     pub eps_min: f64,
     /// DEM steps per gas step.
     pub interval: usize,
+    /// How often the drag law is evaluated.
+    pub drag_update: DragUpdate,
 }
 
 /// Wall time spent, by part (s).
@@ -66,7 +81,7 @@ pub struct Coupling {
     offsets: Vec<u32>,
     field: VoidFractionField,
     impulse: Vec<Vector3<f64>>,
-    frozen: Vec<(f64, Vector3<f64>, Vector3<f64>)>,
+    frozen: Vec<(f64, Vector3<f64>, Vector3<f64>, f64)>,
     sink: [Vec<f64>; 3],
     particle_impulse: Vector3<f64>,
     timing: Timing,
@@ -187,7 +202,10 @@ impl Coupling {
         let n = self.dem.particles.len();
         let gas = &self.gas;
         let (w, off) = (&self.weights, &self.offsets);
-        let x0 = &self.dem.particles.position;
+        let p = &self.dem.particles;
+        let (x0, v0, r) = (&p.position, &p.velocity, &p.radius);
+        let (frozen_drag, drag) = (self.cfg.drag_update == DragUpdate::Frozen, self.cfg.drag);
+        let (rho, mu) = (gas.config().density, gas.config().viscosity);
         self.frozen.clear();
         self.frozen.par_extend((0..n).into_par_iter().map(|i| {
             let cells = &w[off[i] as usize..off[i + 1] as usize];
@@ -197,7 +215,17 @@ impl Coupling {
                 e += f * gas.eps()[c as usize];
                 gp += f * gas.pressure_gradient(c as usize);
             }
-            (e, gp, gas.velocity_at(&x0[i]))
+            let u = gas.velocity_at(&x0[i]);
+            // The frozen coefficient V k(slip at the start); NaN marks a
+            // state the law refuses, reported at the first step.
+            let k = if frozen_drag {
+                let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
+                drag.slip(e, (u - v0[i]).norm(), 2.0 * r[i], rho, mu)
+                    .map_or(f64::NAN, |s| vol * drag.law.k(&s))
+            } else {
+                0.0
+            };
+            (e, gp, u, k)
         }));
         self.impulse.clear();
         self.impulse.resize(n, Vector3::zeros());
@@ -222,9 +250,17 @@ impl Coupling {
             .zip(self.impulse.par_iter_mut())
             .enumerate()
             .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
-                let (eps, gp, u) = frozen[i];
+                let (eps, gp, u, k) = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
-                let drag = cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?;
+                let drag = match cfg.drag_update {
+                    DragUpdate::EveryStep => {
+                        cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?
+                    }
+                    DragUpdate::Frozen if k.is_finite() => (u - v[i]) * k,
+                    DragUpdate::Frozen => {
+                        cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?
+                    }
+                };
                 let (exchange, total) = match cfg.model {
                     ModelForm::A => (drag, drag - gp * vol),
                     ModelForm::B => (drag / eps, model_b_particle_force(&drag, eps, vol, rho, &g)),

@@ -69,6 +69,7 @@ fn cfg(interval: usize, vf: VoidFraction) -> CouplingConfig {
         void_fraction: vf,
         eps_min: 0.35,
         interval,
+        drag_update: granflow_coupling::DragUpdate::EveryStep,
     }
 }
 

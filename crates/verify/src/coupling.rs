@@ -11,7 +11,7 @@
 //!   poured bed, u_mf against Wen-Yu, the plateau against the bed weight.
 
 use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
-use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
+use granflow_coupling::{Coupling, CouplingConfig, DragUpdate, VoidFraction};
 use granflow_dem::fill::{lattice_fill, random_fill};
 use granflow_dem::{Dem, DemConfig, Particles};
 use granflow_drag::correlations::{
@@ -51,6 +51,13 @@ pub fn cases() -> Vec<Case> {
             sweep: None,
         },
     ]
+}
+
+fn update_name(u: DragUpdate) -> &'static str {
+    match u {
+        DragUpdate::EveryStep => "every-step",
+        DragUpdate::Frozen => "frozen",
+    }
 }
 
 const R: f64 = 1.5e-3;
@@ -119,6 +126,13 @@ fn fall_ode(gas: &GasConfig, t: f64) -> f64 {
 }
 
 fn terminal(opts: &Options) -> Vec<Quantity> {
+    let mut out = terminal_with(opts, DragUpdate::EveryStep);
+    out.extend(terminal_with(opts, DragUpdate::Frozen));
+    out
+}
+
+fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
+    let tag = update_name(update);
     const C: &str = "terminal-velocity-coupled";
     // A column of 0.3 x 0.3 x 45 m in cells of 0.1 x 0.1 x 0.3 m (the
     // particle is 5e-6 of a cell: eps 0.999995), closed below, outlet at the
@@ -154,6 +168,7 @@ fn terminal(opts: &Options) -> Vec<Quantity> {
             void_fraction: VoidFraction::Divided,
             eps_min: 0.35,
             interval,
+            drag_update: update,
         };
         let mut c = Coupling::new(dem, gas, cfg).expect("valid");
         let n = (t_end / (dem_dt * interval as f64)).round() as usize;
@@ -170,22 +185,30 @@ fn terminal(opts: &Options) -> Vec<Quantity> {
     let mut out = vec![
         Quantity::new(
             C,
-            format!("fall_speed_at_{t_end}s_vs_single_particle_ode"),
+            format!("fall_speed_at_{t_end}s_vs_single_particle_ode/{tag}"),
             ode,
             v,
             1e-3,
             wall,
         )
         .param("intervals", steps)
-        .param("drag_law", "wen-yu"),
+        .param("drag_law", "wen-yu")
+        .param("drag_update", tag),
     ];
     if !opts.quick {
         // 1 %: the bar; the fall from rest is 6e-4 short of v_t at
         // 4.5 s (the ODE's own value).
         out.push(
-            Quantity::new(C, "fall_speed_vs_single_sphere_terminal", vt, v, 1e-2, wall)
-                .param("fall_time_s", t_end)
-                .param("ode_speed_at_t", ode),
+            Quantity::new(
+                C,
+                format!("fall_speed_vs_single_sphere_terminal/{tag}"),
+                vt,
+                v,
+                1e-2,
+                wall,
+            )
+            .param("fall_time_s", t_end)
+            .param("ode_speed_at_t", ode),
         );
     }
     out
@@ -212,7 +235,7 @@ fn box_walls(w: f64) -> WallSet {
 /// of 6 mm (2 diameters), gas at `u0` below u_mf. Returns the pressure
 /// gradient inside the bed, the measured porosity and the worst momentum
 /// mismatch per interval.
-fn run_packed(u0: f64, intervals: usize) -> (f64, f64, f64) {
+fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) {
     let (w, h, l) = (0.048, 0.006, 0.096);
     let mut p = Particles::new();
     let walls = box_walls(w);
@@ -269,6 +292,7 @@ fn run_packed(u0: f64, intervals: usize) -> (f64, f64, f64) {
         void_fraction: VoidFraction::Divided,
         eps_min: 0.35,
         interval,
+        drag_update: update,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let mut worst = 0.0f64;
@@ -294,8 +318,9 @@ fn packed(opts: &Options) -> Vec<Quantity> {
     let gas = air(1.0);
     [0.2, 0.4, 0.6]
         .into_iter()
-        .map(|u0| {
-            let ((grad, eps, _), wall) = timed(|| run_packed(u0, intervals));
+        .flat_map(|u0| [(u0, DragUpdate::EveryStep), (u0, DragUpdate::Frozen)])
+        .map(|(u0, update)| {
+            let ((grad, eps, _), wall) = timed(|| run_packed(u0, intervals, update));
             let want = ergun_pressure_gradient(&suspension(&gas), eps, u0);
             // 3 %: the bar. The bed's eps is uniform (8 particles
             // per cell exactly, divided method); the differences left are
@@ -303,13 +328,14 @@ fn packed(opts: &Options) -> Vec<Quantity> {
             // interpolation to particles that sit at cell corners.
             Quantity::new(
                 C,
-                format!("pressure_gradient/u{u0}"),
+                format!("pressure_gradient/u{u0}/{}", update_name(update)),
                 want,
                 grad,
                 3e-2,
                 wall,
             )
             .param("measured_porosity", eps)
+            .param("drag_update", update_name(update))
             .param("particles", 4096)
             .param("cells_per_diameter", 0.5)
             .param("intervals", intervals)
@@ -320,7 +346,7 @@ fn packed(opts: &Options) -> Vec<Quantity> {
 fn momentum(opts: &Options) -> Vec<Quantity> {
     const C: &str = "momentum-conservation";
     let intervals = if opts.quick { 20 } else { 60 };
-    let ((_, _, worst), wall) = timed(|| run_packed(0.6, intervals));
+    let ((_, _, worst), wall) = timed(|| run_packed(0.6, intervals, DragUpdate::EveryStep));
     // The sink is the sum of the particles' drag impulses distributed with
     // weights that sum to 1, and the gas solver gives each cell's source to
     // its open faces in full: the two agree to the round-off of summing
@@ -440,6 +466,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
         void_fraction: VoidFraction::Divided,
         eps_min: 0.3,
         interval,
+        drag_update: granflow_coupling::DragUpdate::EveryStep,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let area = w * w;
