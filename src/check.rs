@@ -76,6 +76,53 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         hz.max_overlap,
         100.0 * hz.max_overlap / dmin
     );
+    let _ = writeln!(
+        o,
+        "  time step choice (the paper's particles: restitution achieved in a pair impact through the contact harness, worst of four contact phases, against the requested {}):",
+        m.restitution
+    );
+    let _ = writeln!(
+        o,
+        "  {:>9} {:>15} {:>15} {:>15} {:>13}",
+        "dt (s)", "e error 1 m/s", "e error 11 m/s", "steps/contact", "run steps"
+    );
+    let model = crate::simulation::contact_model(scene)?;
+    for dt_k in [2e-6, 3e-6, 4e-6, 5e-6] {
+        let mut worst = [0.0f64; 2];
+        for (k, v) in [1.0, IMPACT_SPEED].into_iter().enumerate() {
+            for phase in [0.0, 0.25, 0.5, 0.75] {
+                let setup = granflow_contact::impact::ImpactSetup {
+                    a: small,
+                    b: granflow_contact::impact::Target::Sphere(small),
+                    velocity_a: nalgebra::Vector3::new(0.0, 0.0, -v),
+                    omega_a: nalgebra::Vector3::zeros(),
+                    velocity_b: nalgebra::Vector3::zeros(),
+                    omega_b: nalgebra::Vector3::zeros(),
+                    dt: dt_k,
+                    phase,
+                    scheme: granflow_contact::impact::Scheme::Predicted,
+                };
+                let e = granflow_contact::impact::simulate_impact(&model, &setup)
+                    .map_err(|e| SceneError::physics("contact", e))?
+                    .restitution;
+                worst[k] = worst[k].max((e - m.restitution).abs() / m.restitution);
+            }
+        }
+        let steps = (scene.scene.startup + scene.scene.duration) / dt_k;
+        let _ = writeln!(
+            o,
+            "  {dt_k:>9.1e} {:>14.3} % {:>14.3} % {:>15.1} {:>13.3e}{}",
+            100.0 * worst[0],
+            100.0 * worst[1],
+            hz.duration / dt_k,
+            steps,
+            if dt_k > 0.3 * ray {
+                "  (above 0.3 Rayleigh: refused)"
+            } else {
+                ""
+            }
+        );
+    }
     let app = Apparatus::build(scene)?;
     let rho = app.gas_density;
     let mu = apparatus::gas_viscosity(scene)?;

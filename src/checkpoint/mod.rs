@@ -376,7 +376,12 @@ fn flatten(text: &str) -> Vec<(String, String)> {
 
 /// The first key (outside [`MAY_CHANGE`]) where two resolved scenes differ.
 fn first_difference(stored: &str, current: &str) -> Option<String> {
-    let (a, b) = (flatten(stored), flatten(current));
+    // The stored scene with this build's defaults for keys it did not have
+    // (a key added since takes its default, the old behaviour).
+    let stored = Scene::parse(stored, "checkpoint")
+        .map(|s| s.resolved_toml())
+        .unwrap_or_else(|_| stored.to_string());
+    let (a, b) = (flatten(&stored), flatten(current));
     let relevant = |k: &str| {
         !MAY_CHANGE
             .iter()

@@ -61,7 +61,7 @@ pub fn rtd_png(
             "{unwetted} of {total} particles ({:.1} %) never in the zone",
             100.0 * unwetted as f64 / total.max(1) as f64
         );
-        root.draw(&Text::new(note, (560, 60), ("sans-serif", 16)))
+        root.draw(&Text::new(note, (400, 60), ("sans-serif", 16)))
             .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())?;
     }
