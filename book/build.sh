@@ -34,5 +34,11 @@ mv "$tmp/drag.md" "$gen/drag_numbers.md"
 target/release/examples/drag_plot "$gen/drag_beta.png"
 target/release/examples/spray_worked_numbers > "$tmp/spray.md"
 mv "$tmp/spray.md" "$gen/spray_numbers.md"
+for scene in wurster top_spray wurster_quick top_spray_quick; do
+  { echo '```text'; "$bin" check "scenes/$scene.toml" --no-probe; echo '```'; } > "$tmp/check.md"
+  mv "$tmp/check.md" "$gen/check_$scene.md"
+done
+target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
+mv "$tmp/runs.md" "$gen/runs.md"
 mdbook build book
 echo "book: book/book/index.html"
