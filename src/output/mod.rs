@@ -153,6 +153,20 @@ impl Output {
             .map(|(k, v)| (k.to_string(), json!(v)))
             .collect();
         summary.insert("stage_wall_s".into(), Value::Object(stages));
+        if let Some(g) = sim.gas() {
+            let t = g.timing();
+            summary.insert(
+                "gas_wall_s".into(),
+                json!({
+                    "ghosts": t.ghosts,
+                    "momentum": t.momentum,
+                    "pressure assembly": t.assembly,
+                    "pressure solve": t.solve,
+                    "correction": t.correction,
+                    "scalars": t.scalars,
+                }),
+            );
+        }
         let after: Vec<&Observation> = self
             .rows
             .iter()

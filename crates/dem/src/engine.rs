@@ -386,6 +386,15 @@ impl Dem {
         &self.cfg
     }
 
+    /// Switch the rotation on or off from the next step (off: the angular
+    /// velocities are zeroed and stay zero).
+    pub fn set_rotation(&mut self, on: bool) {
+        self.cfg.rotation = on;
+        if !on {
+            self.particles.omega.iter_mut().for_each(|w| *w = Vector3::zeros());
+        }
+    }
+
     fn check_bounds(&self) -> Result<(), DemError> {
         let (lo, hi) = (self.cfg.lo, self.cfg.hi);
         let inside = |x: &Vector3<f64>| (0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k]);

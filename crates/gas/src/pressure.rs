@@ -169,6 +169,23 @@ impl Level {
             return p[c];
         }
         let pc = p[c];
+        let n = self.n;
+        if x[0] > 0
+            && x[0] + 1 < n[0]
+            && x[1] > 0
+            && x[1] + 1 < n[1]
+            && x[2] > 0
+            && x[2] + 1 < n[2]
+        {
+            // Away from the box's faces: the neighbours at fixed strides
+            // (the same sums in the same order as the general path).
+            let (s1, s2) = (n[0], n[0] * n[1]);
+            let mut s = self.g_bc[c] * pc;
+            s += self.g[0][c] * (pc - p[c + 1]) + self.gm[0][c] * (pc - p[c - 1]);
+            s += self.g[1][c] * (pc - p[c + s1]) + self.gm[1][c] * (pc - p[c - s1]);
+            s += self.g[2][c] * (pc - p[c + s2]) + self.gm[2][c] * (pc - p[c - s2]);
+            return s;
+        }
         let mut s = self.g_bc[c] * pc;
         for a in 0..3 {
             // A missing neighbour has zero conductance: any index will do.
@@ -195,23 +212,40 @@ impl Level {
     fn colour_sweep(&self, p: &mut [f64], b: &[f64], tmp: &mut [f64], colour: usize) {
         let plane = self.plane();
         let n = self.n;
+        // The cells of one colour read only cells of the other: all of them
+        // are updated from the present values, in parallel, into `tmp`, and
+        // copied back (only those cells are touched in either pass).
         {
             let p_ro: &[f64] = p;
             tmp.par_chunks_mut(plane).enumerate().for_each(|(k, ts)| {
-                for (o, t) in ts.iter_mut().enumerate() {
-                    let c = k * plane + o;
-                    let (i, j) = (o % n[0], o / n[0]);
-                    if (i + j + k) % 2 != colour || !self.active[c] {
-                        *t = p_ro[c];
-                        continue;
+                for j in 0..n[1] {
+                    let first = (colour + j + k) % 2;
+                    for i in (first..n[0]).step_by(2) {
+                        let o = i + n[0] * j;
+                        let c = k * plane + o;
+                        if !self.active[c] {
+                            ts[o] = p_ro[c];
+                            continue;
+                        }
+                        // p_c = (b + sum G p_nb) / diag
+                        let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
+                        ts[o] = r / self.diag[c];
                     }
-                    // p_c = (b + sum G p_nb) / diag
-                    let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
-                    *t = r / self.diag[c];
                 }
             });
         }
-        p.copy_from_slice(tmp);
+        p.par_chunks_mut(plane)
+            .zip(tmp.par_chunks(plane))
+            .enumerate()
+            .for_each(|(k, (ps, ts))| {
+                for j in 0..n[1] {
+                    let first = (colour + j + k) % 2;
+                    for i in (first..n[0]).step_by(2) {
+                        let o = i + n[0] * j;
+                        ps[o] = ts[o];
+                    }
+                }
+            });
     }
 
     /// The Cholesky factor of the level as a dense matrix (for the coarsest

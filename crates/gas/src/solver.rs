@@ -103,6 +103,23 @@ pub struct Scalar {
     pub source: Vec<f64>,
 }
 
+/// Wall time of the gas step by part (s), summed over the steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GasTiming {
+    /// Ghost layers and the old field's fluxes.
+    pub ghosts: f64,
+    /// Momentum predictor (advection, viscous term, sources, drag).
+    pub momentum: f64,
+    /// Pressure equation: coefficients and the multigrid hierarchy.
+    pub assembly: f64,
+    /// Pressure solve (preconditioned CG).
+    pub solve: f64,
+    /// Velocity correction and the continuity residual.
+    pub correction: f64,
+    /// Scalars and the new field's ghosts.
+    pub scalars: f64,
+}
+
 /// The evolving state of a [`Gas`] (see [`Gas::state`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GasState {
@@ -176,6 +193,7 @@ pub struct Gas {
     pc: Vec<f64>,
     step: u64,
     time: f64,
+    timing: GasTiming,
 }
 
 #[inline]
@@ -253,6 +271,7 @@ impl Gas {
             solver,
             step: 0,
             time: 0.0,
+            timing: GasTiming::default(),
         };
         gas.classify_faces();
         gas.apply_fixed_faces();
@@ -767,6 +786,12 @@ impl Gas {
     }
 
     fn single_step(&mut self) -> Result<StepReport, GasError> {
+        let mut clock = std::time::Instant::now();
+        let mut lap = |slot: &mut f64| {
+            let now = std::time::Instant::now();
+            *slot += (now - clock).as_secs_f64();
+            clock = now;
+        };
         let eps_in = std::mem::take(&mut self.eps_next);
         self.apply_inlets(&eps_in);
         self.eps_next = eps_in;
@@ -800,6 +825,7 @@ impl Gas {
                     };
                 });
         }
+        lap(&mut self.timing.ghosts);
         // Predictor per axis.
         let model = self.cfg.model;
         let g = self.cfg.gravity;
@@ -953,9 +979,12 @@ impl Gas {
             self.rhs[k] = self.volume_source[c] - (eps_next[c] - eps[c]) / dt - b + g_bc_p[k];
             self.pc[k] = self.p[c];
         }
+        lap(&mut self.timing.momentum);
         self.solver.rebuild_hierarchy();
+        lap(&mut self.timing.assembly);
         let mut pc = std::mem::take(&mut self.pc);
         let report = self.solver.solve(&self.rhs, &mut pc);
+        lap(&mut self.timing.solve);
         self.pc = pc;
         if !report.converged {
             self.eps = eps;
@@ -1036,6 +1065,7 @@ impl Gas {
                 });
             }
         }
+        lap(&mut self.timing.correction);
         // Scalars with the new fluxes.
         if !self.scalars.is_empty() {
             for b in 0..3 {
@@ -1082,6 +1112,7 @@ impl Gas {
             self.u[a] = u;
         }
         self.time += dt;
+        lap(&mut self.timing.scalars);
         Ok(StepReport {
             pressure: report,
             continuity_residual: resid,
@@ -1320,6 +1351,11 @@ impl Gas {
         self.step = state.steps;
         self.time = state.time;
         Ok(())
+    }
+
+    /// Wall time spent so far, by part of the step.
+    pub fn timing(&self) -> GasTiming {
+        self.timing
     }
 
     /// The pressure solver (to pick the preconditioner, read its depth).

@@ -1,0 +1,72 @@
+//! What each module of a scene costs: the same restored state stepped for
+//! `INTERVALS` gas steps with everything on, with the spray zone and the
+//! draft-tube tracking off, with the rotation off, and with the gas off
+//! (the DEM alone), in one run; milliseconds per interval and the stage
+//! split. A module a scene leaves out should cost nothing measurable.
+//!
+//! `cargo run --release --example module_costs -- SCENE CHECKPOINT [INTERVALS]`
+
+use std::path::Path;
+use std::time::Instant;
+
+use granflow::{Scene, Simulation, checkpoint};
+
+fn time(label: &str, sim: &mut Simulation, intervals: usize) -> Result<f64, Box<dyn std::error::Error>> {
+    sim.timers = Default::default();
+    let t = Instant::now();
+    for _ in 0..intervals {
+        sim.step()?;
+    }
+    let ms = 1e3 * t.elapsed().as_secs_f64() / intervals as f64;
+    let split: Vec<String> = sim
+        .timers
+        .list()
+        .iter()
+        .filter(|(_, s)| *s > 0.0)
+        .map(|(k, s)| format!("{k} {:.2}", 1e3 * s / intervals as f64))
+        .collect();
+    println!("{label:<28} {ms:>9.2} ms per interval  ({})", split.join(", "));
+    Ok(ms)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let scene_path = args.get(1).ok_or("usage: SCENE CHECKPOINT [INTERVALS]")?;
+    let ckpt = args.get(2).ok_or("usage: SCENE CHECKPOINT [INTERVALS]")?;
+    let intervals: usize = args.get(3).map_or(Ok(50), |s| s.parse())?;
+    let scene = Scene::from_file(Path::new(scene_path))?;
+    let bytes = std::fs::read(ckpt)?;
+    let restore = || checkpoint::from_bytes(&bytes, scene.clone(), ckpt);
+    let mut all = restore()?;
+    let base = time("everything on", &mut all, intervals)?;
+    let mut no_spray = restore()?;
+    no_spray.spray = None;
+    no_spray.tube_tracker = None;
+    let a = time("spray zone and tube off", &mut no_spray, intervals)?;
+    let mut no_rot = restore()?;
+    no_rot.engine.dem_mut().set_rotation(false);
+    let b = time("rotation off", &mut no_rot, intervals)?;
+    let c = {
+        let s = restore()?;
+        let mut dem_scene = scene.clone();
+        dem_scene.gas.enabled = false;
+        let dem = granflow_dem::Dem::from_state(
+            s.dem().state(),
+            s.apparatus.walls.clone(),
+            granflow::simulation::contact_model(&dem_scene)?,
+            granflow::simulation::dem_config(&dem_scene, &s.apparatus)?,
+        )?;
+        let mut d = Simulation::from_dem(dem_scene, s.apparatus.clone(), dem)?;
+        d.time = s.time;
+        d.spray = None;
+        d.tube_tracker = None;
+        time("gas, spray and tube off", &mut d, intervals)?
+    };
+    println!(
+        "saved: spray+tube {:.1} %, rotation {:.1} %, gas {:.1} % of the interval",
+        100.0 * (base - a) / base,
+        100.0 * (base - b) / base,
+        100.0 * (base - c) / base
+    );
+    Ok(())
+}
