@@ -111,6 +111,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         eps_min: 0.3,
         interval,
         drag_update,
+        implicit_drag: false,
     };
     let mut c = Coupling::new(dem, gas, cfg)?;
     let weight = n as f64 * vp * (rho_p - gcfg.density) * 9.81 / (w * w);

@@ -11,7 +11,11 @@ use std::time::Instant;
 
 use granflow::{Scene, Simulation, checkpoint};
 
-fn time(label: &str, sim: &mut Simulation, intervals: usize) -> Result<f64, Box<dyn std::error::Error>> {
+fn time(
+    label: &str,
+    sim: &mut Simulation,
+    intervals: usize,
+) -> Result<f64, Box<dyn std::error::Error>> {
     sim.timers = Default::default();
     let t = Instant::now();
     for _ in 0..intervals {
@@ -25,7 +29,10 @@ fn time(label: &str, sim: &mut Simulation, intervals: usize) -> Result<f64, Box<
         .filter(|(_, s)| *s > 0.0)
         .map(|(k, s)| format!("{k} {:.2}", 1e3 * s / intervals as f64))
         .collect();
-    println!("{label:<28} {ms:>9.2} ms per interval  ({})", split.join(", "));
+    println!(
+        "{label:<28} {ms:>9.2} ms per interval  ({})",
+        split.join(", ")
+    );
     Ok(ms)
 }
 

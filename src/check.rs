@@ -213,18 +213,18 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             h / 1e9
         ))
     );
-    if let Some(h) = have {
-        if bytes > 0.8 * h {
-            return Err(SceneError::value(
-                "particles.count",
-                scene.particles.count,
-                format!(
-                    "the scene needs about {:.1} GB, more than 80 % of this machine's {:.1} GB",
-                    bytes / 1e9,
-                    h / 1e9
-                ),
-            ));
-        }
+    if let Some(h) = have
+        && bytes > 0.8 * h
+    {
+        return Err(SceneError::value(
+            "particles.count",
+            scene.particles.count,
+            format!(
+                "the scene needs about {:.1} GB, more than 80 % of this machine's {:.1} GB",
+                bytes / 1e9,
+                h / 1e9
+            ),
+        ));
     }
     let steps = (scene.scene.startup + scene.scene.duration) / dt;
     let _ = writeln!(

@@ -161,7 +161,7 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
                 scene.batch_mass()
             ));
             let settled = s.settle(|t, v| {
-                if !opts.quiet && (t * 1e3).round() as u64 % 50 == 0 {
+                if !opts.quiet && ((t * 1e3).round() as u64).is_multiple_of(50) {
                     eprintln!("  settling t = {t:.3} s, rms speed {v:.2e} m/s");
                 }
             })?;
@@ -277,7 +277,9 @@ fn check_limits(sim: &Simulation) -> Option<String> {
         .velocity
         .par_iter()
         .zip(p.position.par_iter())
-        .position_first(|(v, x)| !(v.norm() <= vmax) || !x.iter().all(|c| c.is_finite()));
+        .position_first(|(v, x)| {
+            v.norm().is_nan() || v.norm() > vmax || !x.iter().all(|c| c.is_finite())
+        });
     if let Some(i) = bad {
         let (v, x) = (p.velocity[i], p.position[i]);
         return Some(

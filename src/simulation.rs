@@ -455,6 +455,7 @@ impl Simulation {
             eps_min: self.scene.gas.eps_min,
             interval: self.scene.interval(),
             drag_update: self.scene.gas.drag_update.update(),
+            implicit_drag: self.scene.gas.implicit_drag,
         }
     }
 

@@ -235,12 +235,12 @@ mod parser_never_panics {
             }
             // Rescale the number on one line.
             let l = lines[line % lines.len()];
-            if let Some((key, value)) = l.split_once(" = ") {
-                if let Ok(v) = value.split('#').next().unwrap_or("").trim().parse::<f64>() {
-                    let new = format!("{key} = {:?}", v * scale);
-                    let text = TINY.replacen(l, &new, 1);
-                    let _ = Scene::load(&text, "scaled.toml");
-                }
+            if let Some((key, value)) = l.split_once(" = ")
+                && let Ok(v) = value.split('#').next().unwrap_or("").trim().parse::<f64>()
+            {
+                let new = format!("{key} = {:?}", v * scale);
+                let text = TINY.replacen(l, &new, 1);
+                let _ = Scene::load(&text, "scaled.toml");
             }
         }
     }

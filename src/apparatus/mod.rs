@@ -194,8 +194,8 @@ impl Apparatus {
     }
 
     /// Put the nozzle into the gas: its flow as a volume source in the cell
-    /// of the tip, its momentum as a body force spread over the cells along
-    /// its axis within `momentum_length` of the tip (a coarse cell cannot
+    /// of the tip, its momentum as a body force spread over the cells within
+    /// `momentum_radius` of its axis and `momentum_length` of the tip (a coarse cell cannot
     /// carry the jet's mass and momentum at once: 7 m3/h through 10 mm2
     /// leaves at 194 m/s; the momentum, not the speed, is what the particles
     /// take from the jet).
@@ -300,7 +300,7 @@ fn build_mesh(
     let h = scene.gas.cell_size;
     let odd = |span: f64, h: f64| {
         let n = (span / h).ceil() as usize;
-        if n % 2 == 0 { n + 1 } else { n }
+        if n.is_multiple_of(2) { n + 1 } else { n }
     };
     let (nx, ny) = (odd(2.0 * r_max, h[0]), odd(2.0 * r_max, h[1]));
     let top = scene.chamber_top();
@@ -440,8 +440,9 @@ fn nozzle(scene: &Scene, mesh: &Mesh, rho: f64) -> Result<Nozzle, SceneError> {
             "the tip's gas cell is blocked by a wall",
         ));
     }
-    let hm = mesh.h();
-    let reach = 0.75 * hm.x.max(hm.y);
+    // The cells within momentum_radius of the axis (at least the axis
+    // column: the axis lies on cell centres).
+    let reach = n.momentum_radius * (1.0 + 1e-9);
     let mut cells: Vec<usize> = mesh
         .interior_cells()
         .filter(|&c| {

@@ -63,13 +63,13 @@ impl Output {
     pub fn prepare(dir: Option<&Path>, name: &str, force: bool) -> Result<Self, SceneError> {
         let dir = match dir {
             Some(d) => {
-                if let Some(f) = RESULTS.iter().find(|f| d.join(f).exists()) {
-                    if !force {
-                        return Err(SceneError::OutputExists {
-                            dir: d.display().to_string(),
-                            what: f.to_string(),
-                        });
-                    }
+                if let Some(f) = RESULTS.iter().find(|f| d.join(f).exists())
+                    && !force
+                {
+                    return Err(SceneError::OutputExists {
+                        dir: d.display().to_string(),
+                        what: f.to_string(),
+                    });
                 }
                 d.to_path_buf()
             }

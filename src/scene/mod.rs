@@ -216,6 +216,11 @@ pub struct GasSection {
     /// force following the particle's velocity.
     #[serde(default)]
     pub drag_update: DragUpdateKey,
+    /// The drag on the gas semi-implicit (the implicit coefficient from the
+    /// particles, stable for jets into packed beds), or as the interval's
+    /// explicit impulses (momentum exchanged to round-off).
+    #[serde(default = "d_true")]
+    pub implicit_drag: bool,
     /// Model A or B.
     #[serde(default)]
     pub model: ModelKey,
@@ -252,6 +257,7 @@ impl Default for GasSection {
             flow_conditions: FlowConditions::default(),
             drag: DragKey::default(),
             drag_update: DragUpdateKey::default(),
+            implicit_drag: true,
             model: ModelKey::default(),
             void_fraction: VoidFractionKey::default(),
             eps_min: d_eps_min(),
@@ -337,6 +343,11 @@ pub struct NozzleSection {
     /// Axial length over which the jet's momentum enters the gas (m).
     #[serde(default = "d_momentum_length")]
     pub momentum_length: f64,
+    /// Radius about the axis of the cells the jet's momentum enters (m):
+    /// a free jet is 10-15 mm wide at 20-40 mm from the tip (spreading
+    /// half-angle about 12 deg); the cells whose centres lie within it.
+    #[serde(default = "d_momentum_radius")]
+    pub momentum_radius: f64,
     /// Diameter of the nozzle body standing on the plate (m; bottom spray
     /// only; 0: no body).
     #[serde(default)]
@@ -566,6 +577,9 @@ fn d_exit_area() -> f64 {
 }
 fn d_momentum_length() -> f64 {
     0.02
+}
+fn d_momentum_radius() -> f64 {
+    0.01
 }
 fn d_angle() -> f64 {
     40f64.to_radians()

@@ -41,6 +41,14 @@ pub struct CouplingConfig {
     pub interval: usize,
     /// How often the drag law is evaluated.
     pub drag_update: DragUpdate,
+    /// Give the gas the drag as an implicit coefficient `K` (from each
+    /// particle's coefficient at the interval's start) and an explicit
+    /// part `K v_p` (the particles' mean velocity over the interval), not
+    /// as the interval's impulses: stable where `K dt / rho` is large (a
+    /// jet into a packed bed), at the price of exact momentum bookkeeping
+    /// (the gas's share uses its new velocity, the particles' the frozen
+    /// one; the difference is reported).
+    pub implicit_drag: bool,
 }
 
 /// Wall time spent, by part (s).
@@ -81,6 +89,7 @@ pub struct Coupling {
     offsets: Vec<u32>,
     field: VoidFractionField,
     impulse: Vec<Vector3<f64>>,
+    velocity_sum: Vec<Vector3<f64>>,
     frozen: Vec<(f64, Vector3<f64>, Vector3<f64>, f64)>,
     sink: [Vec<f64>; 3],
     particle_impulse: Vector3<f64>,
@@ -139,6 +148,7 @@ impl Coupling {
             offsets,
             field,
             impulse: vec![Vector3::zeros(); n],
+            velocity_sum: vec![Vector3::zeros(); n],
             frozen: Vec::with_capacity(n),
             sink: [Vec::new(), Vec::new(), Vec::new()],
             particle_impulse: Vector3::zeros(),
@@ -204,7 +214,8 @@ impl Coupling {
         let (w, off) = (&self.weights, &self.offsets);
         let p = &self.dem.particles;
         let (x0, v0, r) = (&p.position, &p.velocity, &p.radius);
-        let (frozen_drag, drag) = (self.cfg.drag_update == DragUpdate::Frozen, self.cfg.drag);
+        let frozen_drag = self.cfg.drag_update == DragUpdate::Frozen || self.cfg.implicit_drag;
+        let drag = self.cfg.drag;
         let (rho, mu) = (gas.config().density, gas.config().viscosity);
         self.frozen.clear();
         self.frozen.par_extend((0..n).into_par_iter().map(|i| {
@@ -229,6 +240,8 @@ impl Coupling {
         }));
         self.impulse.clear();
         self.impulse.resize(n, Vector3::zeros());
+        self.velocity_sum.clear();
+        self.velocity_sum.resize(n, Vector3::zeros());
         self.timing.coupling_s += t0.elapsed().as_secs_f64();
     }
 
@@ -248,8 +261,10 @@ impl Coupling {
         let frozen = &self.frozen;
         ext.par_iter_mut()
             .zip(self.impulse.par_iter_mut())
+            .zip(self.velocity_sum.par_iter_mut())
             .enumerate()
-            .try_for_each(|(i, (e, imp))| -> Result<(), CouplingError> {
+            .try_for_each(|(i, ((e, imp), vs))| -> Result<(), CouplingError> {
+                *vs += v[i] * dt;
                 let (eps, gp, u, k) = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
                 let drag = match cfg.drag_update {
@@ -292,6 +307,7 @@ impl Coupling {
             let t = Instant::now();
             self.frozen = order.iter().map(|&o| self.frozen[o]).collect();
             self.impulse = order.iter().map(|&o| self.impulse[o]).collect();
+            self.velocity_sum = order.iter().map(|&o| self.velocity_sum[o]).collect();
             self.timing.coupling_s += t.elapsed().as_secs_f64();
         }
         Ok(())
@@ -321,19 +337,54 @@ impl Coupling {
         }
         let mut particle_impulse = Vector3::zeros();
         for i in 0..p.len() {
-            let imp = self.impulse[i];
-            particle_impulse += imp;
-            for &(c, f) in &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
-                for a in 0..3 {
-                    self.sink[a][c as usize] -= f * imp[a];
-                }
-            }
+            particle_impulse += self.impulse[i];
         }
         self.particle_impulse = particle_impulse;
-        let scale = 1.0 / (self.gas.mesh().cell_volume() * self.gas.config().dt);
-        for (src, snk) in self.gas.source.iter_mut().zip(&self.sink) {
-            for (s, v) in src.iter_mut().zip(snk) {
-                *s = v * scale;
+        let vc = self.gas.mesh().cell_volume();
+        let t = self.gas.config().dt;
+        if cfg.implicit_drag {
+            // -sum c_i (u - v_i) per cell: K = sum c_i / V implicit, sum
+            // c_i v_i / V explicit (c_i the particle's exchange coefficient
+            // at the start, v_i its mean velocity over the interval).
+            self.gas.drag.iter_mut().for_each(|k| *k = 0.0);
+            for i in 0..p.len() {
+                let (eps, _, _, k) = self.frozen[i];
+                let c = if k.is_finite() {
+                    match cfg.model {
+                        ModelForm::A => k,
+                        ModelForm::B => k / eps,
+                    }
+                } else {
+                    0.0
+                };
+                let vbar = self.velocity_sum[i] / t;
+                for &(cell, f) in
+                    &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+                {
+                    self.gas.drag[cell as usize] += f * c / vc;
+                    for a in 0..3 {
+                        self.sink[a][cell as usize] += f * c * vbar[a] / vc;
+                    }
+                }
+            }
+            for (src, snk) in self.gas.source.iter_mut().zip(&self.sink) {
+                src.copy_from_slice(snk);
+            }
+        } else {
+            for i in 0..p.len() {
+                let imp = self.impulse[i];
+                for &(c, f) in &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+                {
+                    for a in 0..3 {
+                        self.sink[a][c as usize] -= f * imp[a];
+                    }
+                }
+            }
+            let scale = 1.0 / (vc * t);
+            for (src, snk) in self.gas.source.iter_mut().zip(&self.sink) {
+                for (s, v) in src.iter_mut().zip(snk) {
+                    *s = v * scale;
+                }
             }
         }
         self.gas.set_eps_next(&self.field.eps)?;

@@ -70,6 +70,7 @@ fn cfg(interval: usize, vf: VoidFraction) -> CouplingConfig {
         eps_min: 0.35,
         interval,
         drag_update: granflow_coupling::DragUpdate::EveryStep,
+        implicit_drag: false,
     }
 }
 

@@ -106,6 +106,21 @@ type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
 /// feature).
 pub type WallHist = Vec<(u32, u32, ContactHistory)>;
 
+/// Wall time of the engine by pass (s), summed over the steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DemTiming {
+    /// Kicks and drift, the bounds check and the rebuild criterion.
+    pub integrate: f64,
+    /// Neighbour-list builds, wall candidates and memory re-sorts.
+    pub lists: f64,
+    /// Velocity prediction and the pair kernel.
+    pub pairs: f64,
+    /// The wall kernel.
+    pub walls: f64,
+    /// Summing the forces per particle.
+    pub sum: f64,
+}
+
 /// The evolving state of a [`Dem`] (see [`Dem::state`]).
 #[derive(Debug, Clone)]
 pub struct DemState {
@@ -149,11 +164,16 @@ pub struct Dem {
     x_build: Vec<Vector3<f64>>,
     wall_start: Vec<u32>,
     wall_cand: Vec<u32>,
+    tri_start: Vec<u32>,
+    tri_cand: Vec<u32>,
+    x_wall: Vec<Vector3<f64>>,
+    wall_lists_stale: bool,
     v_pred: Vec<Vector3<f64>>,
     w_pred: Vec<Vector3<f64>>,
     stats: Stats,
     time: f64,
     last_order: Option<Vec<usize>>,
+    timing: DemTiming,
 }
 
 fn pair_props(e: f64, g: f64, ra: f64, rb: f64, ma: f64, mb: f64) -> PairProperties {
@@ -221,11 +241,16 @@ impl Dem {
             x_build: Vec::new(),
             wall_start: Vec::new(),
             wall_cand: Vec::new(),
+            tri_start: Vec::new(),
+            tri_cand: Vec::new(),
+            x_wall: Vec::new(),
+            wall_lists_stale: true,
             v_pred: vec![Vector3::zeros(); n],
             w_pred: vec![Vector3::zeros(); n],
             stats: Stats::default(),
             time: 0.0,
             last_order: None,
+            timing: DemTiming::default(),
         };
         dem.check_bounds()?;
         dem.rebuild();
@@ -381,6 +406,11 @@ impl Dem {
         self.stats
     }
 
+    /// Wall time so far, by pass.
+    pub fn timing(&self) -> DemTiming {
+        self.timing
+    }
+
     /// The configuration.
     pub fn config(&self) -> &DemConfig {
         &self.cfg
@@ -391,7 +421,10 @@ impl Dem {
     pub fn set_rotation(&mut self, on: bool) {
         self.cfg.rotation = on;
         if !on {
-            self.particles.omega.iter_mut().for_each(|w| *w = Vector3::zeros());
+            self.particles
+                .omega
+                .iter_mut()
+                .for_each(|w| *w = Vector3::zeros());
         }
     }
 
@@ -484,6 +517,7 @@ impl Dem {
 
     fn reorder_unchecked(&mut self, order: &[usize]) {
         self.last_order = Some(order.to_vec());
+        self.wall_lists_stale = true;
         let n_old = self.particles.len();
         let mut new_of = vec![u32::MAX; n_old];
         for (new, &old) in order.iter().enumerate() {
@@ -544,46 +578,94 @@ impl Dem {
         self.stats.pairs = self.pairs.len();
     }
 
-    /// Per particle, the walls it can touch before the next list build:
-    /// those within `r + skin / 2` plus the damping look-ahead of its
-    /// position at the build (a particle moves at most half the skin before
-    /// the list is rebuilt), and every moving wall. In wall order, so that
-    /// the force pass sums exactly what a loop over all walls would (the
-    /// others give no contact): the wall cost per particle-step no longer
-    /// grows with the number of walls.
+    /// Per particle, the walls (and a mesh's triangles) it can touch before
+    /// the next list build: those within `r + skin` plus the damping
+    /// look-ahead of where the list was made, and every moving wall, in
+    /// wall and triangle order. A particle's list is kept at a rebuild while
+    /// it is within half the skin of where its list was made (it moves at
+    /// most another half skin before the next rebuild: the list's full skin
+    /// covers both), and remade otherwise, or for all after a re-sort.
+    /// Candidates beyond reach give no contact, so any such superset finds
+    /// exactly the contacts of a loop over all walls, in the same order:
+    /// the wall cost per particle-step does not grow with the number of
+    /// walls or triangles, and results do not depend on when lists were
+    /// made (a restart remakes them all).
     fn build_wall_candidates(&mut self) {
         let p = &self.particles;
+        let n = p.len();
         let walls = self.walls.walls();
-        let reach_extra = 0.5 * self.cfg.skin + 25.0 * self.cfg.dt + 1e-9;
-        let lists: Vec<Vec<u32>> = p
-            .position
-            .par_iter()
-            .zip(p.radius.par_iter())
-            .map(|(x, &r)| {
-                let mut ts: Vec<Touch> = Vec::new();
-                walls
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, w)| {
-                        if w.velocity != Vector3::zeros() || w.angular_velocity != Vector3::zeros()
-                        {
-                            return true;
-                        }
-                        ts.clear();
-                        w.touches(x, r + reach_extra, &mut ts);
-                        !ts.is_empty()
-                    })
-                    .map(|(k, _)| k as u32)
-                    .collect()
+        let skin = self.cfg.skin;
+        let reach_extra = skin + 25.0 * self.cfg.dt + 1e-9;
+        let all = self.wall_lists_stale || self.x_wall.len() != n || self.wall_start.len() != n + 1;
+        let keep = |i: usize| {
+            !all && (p.position[i] - self.x_wall[i]).norm_squared() <= 0.25 * skin * skin
+        };
+        // Per particle to remake: (wall, triangles of a mesh wall).
+        type Near = Vec<(u32, Vec<u32>)>;
+        let lists: Vec<Option<Near>> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                if keep(i) {
+                    return None;
+                }
+                let (x, r) = (&p.position[i], p.radius[i]);
+                let mut near: Near = Vec::new();
+                for (k, w) in walls.iter().enumerate() {
+                    let moving =
+                        w.velocity != Vector3::zeros() || w.angular_velocity != Vector3::zeros();
+                    let mut tris = Vec::new();
+                    // A moving wall is asked whole every step (a mesh moves
+                    // under the particle: no triangle list).
+                    if moving {
+                        near.push((k as u32, Vec::new()));
+                    } else if w.candidates(x, r + reach_extra, &mut tris) {
+                        near.push((k as u32, tris));
+                    }
+                }
+                Some(near)
             })
             .collect();
-        self.wall_start.clear();
-        self.wall_cand.clear();
-        self.wall_start.push(0);
-        for l in lists {
-            self.wall_cand.extend_from_slice(&l);
-            self.wall_start.push(self.wall_cand.len() as u32);
+        let (mut ws, mut wc, mut ts, mut tc) = (
+            Vec::with_capacity(n + 1),
+            Vec::with_capacity(self.wall_cand.len()),
+            Vec::with_capacity(self.tri_start.len()),
+            Vec::with_capacity(self.tri_cand.len()),
+        );
+        ws.push(0u32);
+        ts.push(0u32);
+        for (i, list) in lists.into_iter().enumerate() {
+            match list {
+                Some(near) => {
+                    for (w, tris) in near {
+                        wc.push(w);
+                        tc.extend_from_slice(&tris);
+                        ts.push(tc.len() as u32);
+                    }
+                    if i < self.x_wall.len() {
+                        self.x_wall[i] = p.position[i];
+                    }
+                }
+                None => {
+                    for slot in self.wall_start[i] as usize..self.wall_start[i + 1] as usize {
+                        wc.push(self.wall_cand[slot]);
+                        tc.extend_from_slice(
+                            &self.tri_cand
+                                [self.tri_start[slot] as usize..self.tri_start[slot + 1] as usize],
+                        );
+                        ts.push(tc.len() as u32);
+                    }
+                }
+            }
+            ws.push(wc.len() as u32);
         }
+        if all {
+            self.x_wall = p.position.clone();
+        }
+        self.wall_start = ws;
+        self.wall_cand = wc;
+        self.tri_start = ts;
+        self.tri_cand = tc;
+        self.wall_lists_stale = false;
     }
 
     /// Make `new` (sorted, `i < j`) the pair list with its histories: the
@@ -649,6 +731,7 @@ impl Dem {
 
     /// Advance one step.
     pub fn step(&mut self) -> Result<(), DemError> {
+        let t0 = std::time::Instant::now();
         self.last_order = None;
         let dt = self.cfg.dt;
         let h = 0.5 * dt;
@@ -680,6 +763,8 @@ impl Dem {
             .par_iter()
             .zip(self.x_build.par_iter())
             .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin);
+        let t1 = std::time::Instant::now();
+        self.timing.integrate += (t1 - t0).as_secs_f64();
         if moved || self.pairs.is_empty() && self.stats.steps == 0 {
             let every = u64::from(self.cfg.sort_every);
             if every > 0 && self.stats.rebuilds.is_multiple_of(every) {
@@ -688,7 +773,9 @@ impl Dem {
                 self.rebuild();
             }
         }
+        self.timing.lists += t1.elapsed().as_secs_f64();
         self.evaluate_forces();
+        let t2 = std::time::Instant::now();
         {
             let p = &mut self.particles;
             let (v, w) = (&mut p.velocity, &mut p.omega);
@@ -705,6 +792,7 @@ impl Dem {
         }
         self.time += dt;
         self.stats.steps += 1;
+        self.timing.integrate += t2.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -767,6 +855,7 @@ impl KernelVisitor for Forces<'_> {
     type Output = ();
     fn visit<N: NormalLaw, T: TangentialLaw, R: RollingLaw>(self, k: &Kernel<N, T, R>) {
         let d = self.dem;
+        let t0 = std::time::Instant::now();
         let dt = d.cfg.dt;
         let p = &d.particles;
         let (vp, wp) = (&d.v_pred, &d.w_pred);
@@ -803,15 +892,22 @@ impl KernelVisitor for Forces<'_> {
                 usize::from(cf.normal_force > 0.0)
             })
             .sum();
+        let t1 = std::time::Instant::now();
         // Walls: per particle, histories matched by (wall, feature).
         let walls = &d.walls;
         let (wall_start, wall_cand) = (&d.wall_start, &d.wall_cand);
+        let (tri_start, tri_cand) = (&d.tri_start, &d.tri_cand);
         let wall_contacts: usize = d
             .wall_out
             .par_iter_mut()
             .zip(d.wall_hist.par_iter_mut())
             .enumerate()
             .map(|(i, (out, wh))| {
+                // Most particles are far from every wall: nothing to do.
+                if wall_start[i] == wall_start[i + 1] && wh.is_empty() {
+                    *out = (Vector3::zeros(), Vector3::zeros());
+                    return 0;
+                }
                 let r = p.radius[i];
                 let m = motion(i);
                 let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
@@ -842,15 +938,22 @@ impl KernelVisitor for Forces<'_> {
                     i_roll: 1.4 * p.mass[i] * r * r,
                 };
                 let mut touching = 0;
-                let cands = &wall_cand[wall_start[i] as usize..wall_start[i + 1] as usize];
-                for &wi in cands {
-                    let wi = wi as usize;
+                let (c0, c1) = (wall_start[i] as usize, wall_start[i + 1] as usize);
+                for slot in c0..c1 {
+                    let wi = wall_cand[slot] as usize;
                     let wall = &walls.walls()[wi];
+                    let moving = wall.velocity != Vector3::zeros()
+                        || wall.angular_velocity != Vector3::zeros();
+                    let tris = &tri_cand[tri_start[slot] as usize..tri_start[slot + 1] as usize];
                     ts.clear();
                     // As for pairs: within the look-ahead of the onset
                     // impulse (the damping of the half step before first
                     // overlap), not only when overlapping.
-                    wall.touches(&p.position[i], r + 25.0 * dt, &mut ts);
+                    if moving {
+                        wall.touches(&p.position[i], r + 25.0 * dt, &mut ts);
+                    } else {
+                        wall.touches_among(&p.position[i], r + 25.0 * dt, tris, &mut ts);
+                    }
                     for touch in &ts {
                         let overlap = r - touch.distance;
                         let mut hist = old
@@ -877,6 +980,7 @@ impl KernelVisitor for Forces<'_> {
                 touching
             })
             .sum();
+        let t2 = std::time::Instant::now();
         // Accumulate in a fixed order.
         let g = d.cfg.gravity;
         let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
@@ -903,6 +1007,9 @@ impl KernelVisitor for Forces<'_> {
                 *f = fs;
                 *t = ts;
             });
+        d.timing.pairs += (t1 - t0).as_secs_f64();
+        d.timing.walls += (t2 - t1).as_secs_f64();
+        d.timing.sum += t2.elapsed().as_secs_f64();
         d.stats.contacts = contacts;
         d.stats.wall_contacts = wall_contacts;
     }

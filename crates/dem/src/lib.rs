@@ -24,6 +24,6 @@ pub mod grid;
 pub mod impact;
 pub mod particles;
 
-pub use engine::{Dem, DemConfig, DemState, Leaving, Stats, WallHist};
+pub use engine::{Dem, DemConfig, DemState, DemTiming, Leaving, Stats, WallHist};
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

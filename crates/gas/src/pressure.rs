@@ -170,12 +170,7 @@ impl Level {
         }
         let pc = p[c];
         let n = self.n;
-        if x[0] > 0
-            && x[0] + 1 < n[0]
-            && x[1] > 0
-            && x[1] + 1 < n[1]
-            && x[2] > 0
-            && x[2] + 1 < n[2]
+        if x[0] > 0 && x[0] + 1 < n[0] && x[1] > 0 && x[1] + 1 < n[1] && x[2] > 0 && x[2] + 1 < n[2]
         {
             // Away from the box's faces: the neighbours at fixed strides
             // (the same sums in the same order as the general path).

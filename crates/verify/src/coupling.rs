@@ -169,6 +169,7 @@ fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
             eps_min: 0.35,
             interval,
             drag_update: update,
+            implicit_drag: false,
         };
         let mut c = Coupling::new(dem, gas, cfg).expect("valid");
         let n = (t_end / (dem_dt * interval as f64)).round() as usize;
@@ -293,6 +294,7 @@ fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) 
         eps_min: 0.35,
         interval,
         drag_update: update,
+        implicit_drag: false,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let mut worst = 0.0f64;
@@ -467,6 +469,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
         eps_min: 0.3,
         interval,
         drag_update: granflow_coupling::DragUpdate::EveryStep,
+        implicit_drag: false,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let area = w * w;

@@ -16,12 +16,106 @@ fn to_p(v: &Vector3<f64>) -> PVec {
     PVec::new(v.x, v.y, v.z)
 }
 
+/// A uniform grid of the triangles' bounding boxes: each cell lists the
+/// triangles whose box overlaps it. A point query reads the few cells
+/// around the point (constant time, memory in order), where the BVH walks
+/// a tree; the DEM's per-particle candidate lists are made with it.
+#[derive(Clone)]
+struct TriangleGrid {
+    lo: Vector3<f64>,
+    cell: f64,
+    dims: [usize; 3],
+    start: Vec<u32>,
+    ids: Vec<u32>,
+}
+
+impl TriangleGrid {
+    fn new(tris: &[[Vector3<f64>; 3]]) -> Self {
+        let (mut lo, mut hi) = (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        );
+        let mut extent = 0.0;
+        for t in tris {
+            let (tl, th) = (t[0].inf(&t[1]).inf(&t[2]), t[0].sup(&t[1]).sup(&t[2]));
+            lo = lo.inf(&tl);
+            hi = hi.sup(&th);
+            extent += (th - tl).max();
+        }
+        let span = (hi - lo).sup(&Vector3::repeat(1e-12));
+        // Cells about a triangle across, and at most a few per triangle.
+        let volume = span.x * span.y * span.z;
+        let cell = (extent / tris.len().max(1) as f64)
+            .max((volume / (4.0 * tris.len().max(1) as f64)).cbrt())
+            .max(1e-9);
+        let dims = [0, 1, 2].map(|k| ((span[k] / cell).ceil() as usize).max(1));
+        let at =
+            |x: f64, k: usize| (((x - lo[k]) / cell).floor().max(0.0) as usize).min(dims[k] - 1);
+        let index = |c: [usize; 3]| (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+        let mut count = vec![0u32; dims[0] * dims[1] * dims[2] + 1];
+        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        for (id, t) in tris.iter().enumerate() {
+            let (tl, th) = (t[0].inf(&t[1]).inf(&t[2]), t[0].sup(&t[1]).sup(&t[2]));
+            for z in at(tl.z, 2)..=at(th.z, 2) {
+                for y in at(tl.y, 1)..=at(th.y, 1) {
+                    for x in at(tl.x, 0)..=at(th.x, 0) {
+                        let c = index([x, y, z]);
+                        pairs.push((c as u32, id as u32));
+                        count[c + 1] += 1;
+                    }
+                }
+            }
+        }
+        for k in 1..count.len() {
+            count[k] += count[k - 1];
+        }
+        let mut fill = count.clone();
+        let mut ids = vec![0u32; pairs.len()];
+        for (c, id) in pairs {
+            ids[fill[c as usize] as usize] = id;
+            fill[c as usize] += 1;
+        }
+        Self {
+            lo,
+            cell,
+            dims,
+            start: count,
+            ids,
+        }
+    }
+
+    /// Triangle ids whose boxes overlap the cells of the box `p +- reach`
+    /// (with repeats), appended to `out`.
+    fn query(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<u32>) {
+        let mut range = [(0usize, 0usize); 3];
+        for k in 0..3 {
+            let a = ((p[k] - reach - self.lo[k]) / self.cell).floor();
+            let b = ((p[k] + reach - self.lo[k]) / self.cell).floor();
+            if b < 0.0 || a >= self.dims[k] as f64 || a.is_nan() || b.is_nan() {
+                return;
+            }
+            range[k] = (a.max(0.0) as usize, (b as usize).min(self.dims[k] - 1));
+        }
+        for z in range[2].0..=range[2].1 {
+            for y in range[1].0..=range[1].1 {
+                for x in range[0].0..=range[0].1 {
+                    let c = (z * self.dims[1] + y) * self.dims[0] + x;
+                    out.extend_from_slice(
+                        &self.ids[self.start[c] as usize..self.start[c + 1] as usize],
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// A triangle-mesh wall.
 #[derive(Clone)]
 pub struct MeshWall {
     name: String,
     mesh: TriMesh,
     tris: Vec<[Vector3<f64>; 3]>,
+    grid: TriangleGrid,
 }
 
 impl std::fmt::Debug for MeshWall {
@@ -123,15 +217,17 @@ impl MeshWall {
         let verts: Vec<PVec> = soup.vertices.iter().map(to_p).collect();
         let mesh =
             TriMesh::new(verts, soup.triangles.clone()).map_err(|e| mesh_err(format!("{e:?}")))?;
-        let tris = soup
+        let tris: Vec<[Vector3<f64>; 3]> = soup
             .triangles
             .iter()
             .map(|t| t.map(|i| soup.vertices[i as usize]))
             .collect();
+        let grid = TriangleGrid::new(&tris);
         Ok(Self {
             name: name.to_string(),
             mesh,
             tris,
+            grid,
         })
     }
 
@@ -165,18 +261,57 @@ impl MeshWall {
     /// points from neighbouring triangles are merged. The feature is the
     /// lowest index of the triangles that report the point.
     pub fn touches(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<Touch>) {
+        // One query: parry's BVH finds the triangles near the point.
         let aabb = Aabb::new(
             to_p(&(p - Vector3::repeat(reach))),
             to_p(&(p + Vector3::repeat(reach))),
         );
-        // Candidates in BVH order; merged points keep the lowest triangle
-        // index, so the result does not depend on that order.
+        let mut cands: Vec<u32> = self.mesh.bvh().intersect_aabb(&aabb).collect();
+        cands.sort_unstable();
+        self.touches_among(p, reach, &cands, out);
+    }
+
+    /// The triangles within `reach` of `p` (a uniform grid of the
+    /// triangles' boxes, built once, then the exact distance; faster than
+    /// the BVH for the many queries of a list build), appended to `out` in
+    /// increasing index order: a
+    /// DEM keeps them per particle between neighbour-list builds and asks
+    /// [`MeshWall::touches_among`] each step.
+    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<u32>) {
+        let start = out.len();
+        // The grid's cells, then the exact distance to each triangle: long
+        // thin facets have boxes far larger than themselves.
+        self.grid.query(p, reach, out);
+        out[start..].sort_unstable();
+        let mut keep = start;
+        for k in start..out.len() {
+            let id = out[k];
+            if k > start && out[k - 1] == id {
+                continue;
+            }
+            let [a, b, c] = &self.tris[id as usize];
+            if (closest_on_triangle(p, a, b, c).0 - p).norm_squared() <= reach * reach {
+                out[keep] = id;
+                keep += 1;
+            }
+        }
+        out.truncate(keep);
+    }
+
+    /// [`MeshWall::touches`] among the triangles `cands` only (indices from
+    /// [`MeshWall::candidates`] with a reach at least this one); the same
+    /// touches as a full query when `cands` holds every triangle in reach.
+    pub fn touches_among(&self, p: &Vector3<f64>, reach: f64, cands: &[u32], out: &mut Vec<Touch>) {
+        // Merged points keep the lowest triangle index, so the result does
+        // not depend on the candidates' order.
         let start = out.len();
         let mut regions: [Region; 16] = [Region::Face; 16];
         let mut spill: Vec<Region> = Vec::new();
         let mut count = 0usize;
-        for id in self.mesh.bvh().intersect_aabb(&aabb) {
-            let [a, b, c] = &self.tris[id as usize];
+        for &id in cands {
+            let Some([a, b, c]) = self.tris.get(id as usize) else {
+                continue;
+            };
             let (q, region) = closest_on_triangle(p, a, b, c);
             let d = (p - q).norm();
             if d > reach {

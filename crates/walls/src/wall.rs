@@ -132,6 +132,41 @@ impl Wall {
         }
     }
 
+    /// Whether the wall comes within `reach` of world point `p`; for a mesh,
+    /// the triangles that may (appended to `tris`, see
+    /// [`MeshWall::candidates`]).
+    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, tris: &mut Vec<u32>) -> bool {
+        let local = self.rotation.inverse() * (p - self.translation);
+        match &self.geometry {
+            Geometry::Primitive(g) => g.touch(&local).is_some_and(|t| t.distance <= reach),
+            Geometry::Mesh(m) => {
+                let start = tris.len();
+                m.candidates(&local, reach, tris);
+                tris.len() > start
+            }
+        }
+    }
+
+    /// [`Wall::touches`] restricted, for a mesh, to the triangles `tris`
+    /// (from [`Wall::candidates`]); a primitive ignores them.
+    pub fn touches_among(&self, p: &Vector3<f64>, reach: f64, tris: &[u32], out: &mut Vec<Touch>) {
+        let local = self.rotation.inverse() * (p - self.translation);
+        match &self.geometry {
+            Geometry::Primitive(g) => {
+                if let Some(t) = g.touch(&local).filter(|t| t.distance <= reach) {
+                    out.push(self.to_world(t));
+                }
+            }
+            Geometry::Mesh(m) => {
+                let start = out.len();
+                m.touches_among(&local, reach, tris, out);
+                for t in &mut out[start..] {
+                    *t = self.to_world(*t);
+                }
+            }
+        }
+    }
+
     /// The contacts of a sphere of `radius` at `centre` (appended to `out`).
     pub fn contacts(&self, centre: &Vector3<f64>, radius: f64, out: &mut Vec<WallContact>) {
         let mut ts = Vec::with_capacity(4);
