@@ -9,7 +9,7 @@ if ! command -v mdbook >/dev/null || [ "$(mdbook --version)" != "mdbook v$MDBOOK
 fi
 gen=book/src/generated
 mkdir -p "$gen"
-cargo build --release --bins --examples
+cargo build --release --workspace --bins --examples
 bin=target/release/granflow
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
