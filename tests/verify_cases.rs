@@ -1,29 +1,9 @@
-//! End-to-end: every verification case passes (quick settings), and the CLI
-//! keeps its interface (JSON lines, --list, exit codes).
+//! End-to-end: the CLI keeps its interface (JSON lines, --list, exit
+//! codes); `each_case.rs` runs every verification case as its own test.
 
 use std::process::Command;
 
-use granflow::verify::{self, Options};
-
-#[test]
-fn every_case_passes_quick() {
-    for case in verify::cases() {
-        let qs = (case.run)(&Options { quick: true });
-        assert!(!qs.is_empty(), "{} produced no quantity", case.name);
-        for q in qs {
-            assert!(
-                q.pass,
-                "{} {}: value {} reference {} error {} > {}",
-                q.case,
-                q.quantity,
-                q.value,
-                q.reference,
-                q.error(),
-                q.tolerance
-            );
-        }
-    }
-}
+use granflow::verify;
 
 fn granflow(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_granflow"))
