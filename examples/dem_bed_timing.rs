@@ -50,6 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         leaving: Leaving::Error,
         sort_every: 20,
         rotation: true,
+        max_initial_overlap: 0.05,
     };
     let mut dem = Dem::new(
         p,

@@ -12,9 +12,12 @@ use proptest::prelude::*;
 const R: f64 = 1.5e-3;
 
 fn dem(p: Particles, dt: f64) -> Dem {
+    // Overlapping starts allowed: these tests place particles anywhere to
+    // count their volume.
     let cfg = DemConfig {
         gravity: Vector3::new(0.0, 0.0, -9.81),
         wall: WallMaterial::Rigid,
+        max_initial_overlap: f64::INFINITY,
         ..DemConfig::new(
             dt,
             3e-4,

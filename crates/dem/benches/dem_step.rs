@@ -47,6 +47,7 @@ fn bench(c: &mut Criterion) {
             leaving: Leaving::Error,
             sort_every: 20,
             rotation: true,
+            max_initial_overlap: 0.05,
         };
         let mut dem = Dem::new(p, walls, model, cfg).unwrap();
         dem.run(100).unwrap();

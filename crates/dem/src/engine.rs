@@ -61,6 +61,10 @@ pub struct DemConfig {
     /// Integrate the rotation (off: angular velocities stay zero, the
     /// contacts act as on spheres that cannot turn).
     pub rotation: bool,
+    /// Largest initial overlap [`Dem::new`] accepts, as a fraction of the
+    /// smaller radius (default 0.05; `f64::INFINITY` for overlapping
+    /// starts); particles at the same position are refused whatever it is.
+    pub max_initial_overlap: f64,
 }
 
 impl DemConfig {
@@ -78,6 +82,7 @@ impl DemConfig {
             leaving: Leaving::Error,
             sort_every: 20,
             rotation: true,
+            max_initial_overlap: 0.05,
         }
     }
 }
@@ -190,12 +195,24 @@ fn pair_props(e: f64, g: f64, ra: f64, rb: f64, ma: f64, mb: f64) -> PairPropert
 }
 
 impl Dem {
-    /// An engine over `particles` and `walls` with a contact model.
+    /// An engine over `particles` and `walls` with a contact model. Particles
+    /// at the same position and overlaps above `cfg.max_initial_overlap` of
+    /// the smaller radius are refused (typed errors naming the pair).
     pub fn new(
         particles: Particles,
         walls: WallSet,
         model: ContactModel,
         cfg: DemConfig,
+    ) -> Result<Self, DemError> {
+        Self::build(particles, walls, model, cfg, false)
+    }
+
+    fn build(
+        particles: Particles,
+        walls: WallSet,
+        model: ContactModel,
+        cfg: DemConfig,
+        restoring: bool,
     ) -> Result<Self, DemError> {
         positive("dt", cfg.dt)?;
         positive("skin", cfg.skin)?;
@@ -254,6 +271,9 @@ impl Dem {
         };
         dem.check_bounds()?;
         dem.rebuild();
+        if !restoring {
+            dem.check_start()?;
+        }
         // Velocity Verlet starts from the forces at t = 0 (gravity, and
         // contacts already touching or about to within half a step).
         dem.particles
@@ -388,7 +408,7 @@ impl Dem {
             state.particles.force.clone(),
             state.particles.torque.clone(),
         );
-        let mut dem = Self::new(state.particles, walls, model, cfg)?;
+        let mut dem = Self::build(state.particles, walls, model, cfg, true)?;
         dem.particles.force = forces.0;
         dem.particles.torque = forces.1;
         dem.install_pairs(state.pairs, state.histories);
@@ -440,13 +460,77 @@ impl Dem {
                 !(0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k])
             })
             .collect();
+        let ratio = self.cfg.dt / self.smallest_rayleigh_step();
+        let p = &self.particles;
+        let finite = |i: usize| {
+            p.position[i].iter().all(|c| c.is_finite())
+                && p.velocity[i].iter().all(|c| c.is_finite())
+        };
+        if let Some(i) = out.iter().copied().find(|&i| !finite(i)) {
+            let (x, v) = (p.position[i], p.velocity[i]);
+            return Err(DemError::NonFinite {
+                i,
+                step: self.stats.steps,
+                position: [x.x, x.y, x.z],
+                velocity: [v.x, v.y, v.z],
+                dt: self.cfg.dt,
+                ratio,
+            });
+        }
         if let Some(&first) = out.first() {
             let x = self.particles.position[first];
             return Err(DemError::OutOfBounds {
                 count: out.len(),
                 first,
                 position: [x.x, x.y, x.z],
+                dt: self.cfg.dt,
+                ratio,
             });
+        }
+        Ok(())
+    }
+
+    /// The Rayleigh step of the smallest particle (s; infinite without
+    /// particles).
+    fn smallest_rayleigh_step(&self) -> f64 {
+        let p = &self.particles;
+        (0..p.len())
+            .filter_map(|i| {
+                let r = p.radius[i];
+                let rho = p.mass[i] / (4.0 / 3.0 * std::f64::consts::PI * r.powi(3));
+                granflow_contact::Sphere::new(r, rho, self.cfg.material)
+                    .ok()
+                    .map(|s| granflow_contact::rayleigh_time_step(&s))
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Refuse particles at the same position (no contact normal) and
+    /// overlaps above `max_initial_overlap` of the smaller radius.
+    fn check_start(&self) -> Result<(), DemError> {
+        let p = &self.particles;
+        let limit = self.cfg.max_initial_overlap;
+        for &(i, j) in &self.pairs {
+            let (i, j) = (i as usize, j as usize);
+            let d = (p.position[i] - p.position[j]).norm();
+            if d == 0.0 {
+                let x = p.position[i];
+                return Err(DemError::Coincident {
+                    i,
+                    j,
+                    position: [x.x, x.y, x.z],
+                });
+            }
+            let tolerance = limit * p.radius[i].min(p.radius[j]);
+            let overlap = p.radius[i] + p.radius[j] - d;
+            if overlap > tolerance {
+                return Err(DemError::InitialOverlap {
+                    i,
+                    j,
+                    overlap,
+                    tolerance,
+                });
+            }
         }
         Ok(())
     }

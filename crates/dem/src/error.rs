@@ -27,6 +27,36 @@ pub enum DemError {
         /// Allowed overlap (m).
         tolerance: f64,
     },
+    /// Two particles start at the same position: no contact normal.
+    #[error(
+        "particles {i} and {j} start at the same position {position:?}: no contact normal, they would never separate"
+    )]
+    Coincident {
+        /// First particle index.
+        i: usize,
+        /// Second particle index.
+        j: usize,
+        /// The position (m).
+        position: [f64; 3],
+    },
+    /// A particle's state is not finite (the run blew up).
+    #[error(
+        "particle {i} has a non-finite state after step {step} (position {position:?}, velocity {velocity:?}); the time step {dt} s is {ratio:.2} of the smallest particle's Rayleigh step (check_time_step allows 0.3)"
+    )]
+    NonFinite {
+        /// Particle index.
+        i: usize,
+        /// Steps done.
+        step: u64,
+        /// Its position.
+        position: [f64; 3],
+        /// Its velocity.
+        velocity: [f64; 3],
+        /// The time step (s).
+        dt: f64,
+        /// dt over the Rayleigh step of the smallest particle.
+        ratio: f64,
+    },
     /// A particle starts inside a wall.
     #[error("particle {i} starts inside wall {wall} (overlap {overlap} m)")]
     InsideWall {
@@ -38,7 +68,9 @@ pub enum DemError {
         overlap: f64,
     },
     /// Particles left the grid bounds.
-    #[error("{count} particles left the domain (first: particle {first} at {position:?})")]
+    #[error(
+        "{count} particles left the domain (first: particle {first} at {position:?}; the time step {dt} s is {ratio:.2} of the smallest particle's Rayleigh step, check_time_step allows 0.3)"
+    )]
     OutOfBounds {
         /// How many.
         count: usize,
@@ -46,6 +78,10 @@ pub enum DemError {
         first: usize,
         /// Its position.
         position: [f64; 3],
+        /// The time step (s).
+        dt: f64,
+        /// dt over the Rayleigh step of the smallest particle.
+        ratio: f64,
     },
     /// The time step is beyond the stable range.
     #[error("time step {dt} s exceeds {limit} s ({why})")]

@@ -17,6 +17,7 @@ fn cfg() -> DemConfig {
         leaving: Leaving::Error,
         sort_every: 20,
         rotation: true,
+        max_initial_overlap: 0.05,
     }
 }
 
@@ -30,7 +31,20 @@ fn initial_overlap_and_walls_are_errors() {
     p.push(Vector3::zeros(), 1.5e-3, 1500.0).unwrap();
     p.push(Vector3::new(0.0, 0.0, 2.9e-3), 1.5e-3, 1500.0)
         .unwrap();
-    let dem = Dem::new(p, WallSet::new(), model(), cfg()).unwrap();
+    // 0.1 mm (6.7 % of the radius): refused by default ...
+    let e = Dem::new(p.clone(), WallSet::new(), model(), cfg())
+        .err()
+        .unwrap();
+    assert!(
+        matches!(e, DemError::InitialOverlap { i: 0, j: 1, .. }),
+        "{e}"
+    );
+    // ... accepted with the opt-out, and then check_initial still says so.
+    let open = DemConfig {
+        max_initial_overlap: f64::INFINITY,
+        ..cfg()
+    };
+    let dem = Dem::new(p, WallSet::new(), model(), open).unwrap();
     let e = dem.check_initial(1e-6).unwrap_err();
     assert!(
         matches!(e, DemError::InitialOverlap { i: 0, j: 1, .. }),
@@ -242,4 +256,51 @@ fn reorder_refuses_bad_orders() {
     assert!(dem.reorder(&[2]).is_err());
     dem.reorder(&[1]).unwrap();
     assert_eq!(dem.particles.id, vec![1]);
+}
+
+/// Defects found from outside (issue 17): coincident particles and a 90 %
+/// overlap were accepted silently; a NaN state read "left the domain"; a
+/// step 50 times the Rayleigh step did not say so.
+#[test]
+fn bad_starts_and_blow_ups_say_what_they_are() {
+    let pair = |d: f64| {
+        let mut p = Particles::new();
+        p.push(Vector3::zeros(), 1.5e-3, 1500.0).unwrap();
+        p.push(Vector3::new(0.0, 0.0, d), 1.5e-3, 1500.0).unwrap();
+        p
+    };
+    let e = Dem::new(pair(0.0), WallSet::new(), model(), cfg())
+        .err()
+        .unwrap();
+    assert!(matches!(e, DemError::Coincident { i: 0, j: 1, .. }), "{e}");
+    let open = DemConfig {
+        max_initial_overlap: f64::INFINITY,
+        ..cfg()
+    };
+    // Coincident is refused even with overlaps allowed: no normal exists.
+    assert!(Dem::new(pair(0.0), WallSet::new(), model(), open).is_err());
+    let e = Dem::new(pair(0.3e-3), WallSet::new(), model(), cfg())
+        .err()
+        .unwrap();
+    assert!(matches!(e, DemError::InitialOverlap { .. }), "{e}");
+    // A NaN velocity is reported as a non-finite state.
+    let mut p = Particles::new();
+    p.push(Vector3::new(0.0, 0.0, 0.01), 1.5e-3, 1500.0)
+        .unwrap();
+    p.velocity[0] = Vector3::new(f64::NAN, 0.0, 0.0);
+    let mut dem = Dem::new(p, WallSet::new(), model(), cfg()).unwrap();
+    let e = dem.step().unwrap_err();
+    assert!(matches!(e, DemError::NonFinite { i: 0, .. }), "{e}");
+    assert!(e.to_string().contains("non-finite"), "{e}");
+    // 50 x the Rayleigh step: the error names the ratio.
+    let mut big = cfg();
+    big.dt = 50.0 * 1.99e-5;
+    let mut p = pair(3.0e-3);
+    p.velocity[1] = Vector3::new(0.0, 0.0, -1.0);
+    let mut dem = Dem::new(p, WallSet::new(), model(), big).unwrap();
+    let e = (0..10_000)
+        .find_map(|_| dem.step().err())
+        .expect("blows up");
+    assert!(e.to_string().contains("Rayleigh"), "{e}");
+    assert!(dem.check_time_step(1.0).is_err());
 }

@@ -20,6 +20,7 @@ fn cfg(lo: Vector3<f64>, hi: Vector3<f64>, g: f64) -> DemConfig {
         leaving: Leaving::Error,
         sort_every: 20,
         rotation: true,
+        max_initial_overlap: 0.05,
     }
 }
 

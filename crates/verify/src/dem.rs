@@ -74,6 +74,7 @@ fn config(dt: f64, lo: Vector3<f64>, hi: Vector3<f64>, gravity: f64) -> DemConfi
         leaving: Leaving::Error,
         sort_every: 20,
         rotation: true,
+        max_initial_overlap: 0.05,
     }
 }
 
