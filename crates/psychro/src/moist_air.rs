@@ -8,7 +8,11 @@
 
 use crate::error::{PsychroError, in_range, non_negative};
 use crate::properties;
-use crate::saturation::{SaturationCurve, TRIPLE_POINT};
+use crate::saturation::SaturationCurve;
+
+/// The freezing point of water at one atmosphere (K): where the wet-bulb
+/// equation switches from water to ice.
+pub const FREEZING_POINT: f64 = 273.15;
 
 /// Ratio of the molar masses of water and dry air, 18.015268 / 28.966
 /// (ASHRAE 2017, Eq. 20).
@@ -132,7 +136,7 @@ impl Psychrometrics {
 
     /// Thermodynamic wet-bulb (adiabatic saturation) temperature (K): the
     /// root of ASHRAE 2017 Eq. 33 in the closed form of Eq. 35 (over water)
-    /// or 37 (over ice, below the triple point), found by bisection between
+    /// or 37 (over ice, below the freezing point), found by bisection between
     /// the dew point and the dry bulb to 1e-10 K; always converges.
     pub fn wet_bulb(&self, t: f64, w: f64) -> Result<f64, PsychroError> {
         let (lo, hi) = self.curve.valid_range();
@@ -146,7 +150,10 @@ impl Psychrometrics {
                 let ps = self.curve.pressure_unchecked(ts);
                 ps / (self.pressure - ps)
             };
-            if ts > TRIPLE_POINT {
+            // ASHRAE's Eq. 35 over water from the freezing point up, Eq.
+            // 37 over ice below it (PsychroLib's switch, at 0 C: the
+            // saturation pressure switches at the triple point, 0.01 C).
+            if ts >= FREEZING_POINT {
                 ((2501.0 - 2.326 * sc) * ws - 1.006 * (tc - sc)) / (2501.0 + 1.86 * tc - 4.186 * sc)
             } else {
                 ((2830.0 - 0.24 * sc) * ws - 1.006 * (tc - sc)) / (2830.0 + 1.86 * tc - 2.1 * sc)

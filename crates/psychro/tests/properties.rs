@@ -156,3 +156,14 @@ fn bad_input_names_the_parameter() {
         .unwrap_err();
     assert!(e.to_string().starts_with("relative_humidity = 1.2"), "{e}");
 }
+
+/// Regression (issue 17): the wet-bulb equation switched from water to ice
+/// at 273.16 K instead of at 0 C, and near freezing the two branches have
+/// different roots: 5 C, W = 0.001855 kg/kg gave -0.203 C where PsychroLib
+/// 2.5 gives +0.1454 C (`tests/data/psychro_freezing.csv`).
+#[test]
+fn wet_bulb_switches_to_ice_at_the_freezing_point() {
+    let air = granflow_psychro::Psychrometrics::new(101_325.0).unwrap();
+    let twb = air.wet_bulb(278.15, 0.001855).unwrap() - 273.15;
+    assert!((twb - 0.145_370_2).abs() < 2e-3, "{twb}");
+}

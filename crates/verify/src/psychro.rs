@@ -19,6 +19,7 @@ use granflow_psychro::*;
 use super::{Case, Options, Quantity, csv, timed};
 
 const ORACLE: &str = include_str!("../../psychro/tests/data/psychro_oracle.csv");
+const FREEZING: &str = include_str!("../../psychro/tests/data/psychro_freezing.csv");
 const AIR: &str = include_str!("../../psychro/tests/data/coolprop_air.csv");
 const VAPOUR: &str = include_str!("../../psychro/tests/data/coolprop_vapour.csv");
 const LIQUID: &str = include_str!("../../psychro/tests/data/coolprop_liquid.csv");
@@ -269,6 +270,36 @@ fn psychrometrics(opts: &Options) -> Vec<Quantity> {
         5e-2,
         0.0,
     ));
+    // Wet bulbs near 0 C against PsychroLib 2.5 (the same saturation curve
+    // and the same water/ice switch at 0 C): 2e-3 K covers both
+    // bisections' tolerances and the table's digits; the two branches'
+    // roots are ~0.35 K apart, so a wrong switch fails by far.
+    let (fh, frows) = csv(FREEZING);
+    for r in &frows {
+        let (tc, w) = (r[col(&fh, "T_C")], r[col(&fh, "W")]);
+        let (twb, wall) = timed(|| air.wet_bulb(tc + 273.15, w).map(|t| t - 273.15));
+        match twb {
+            Ok(twb) => out.push(
+                Quantity::absolute(
+                    C,
+                    format!("wet_bulb_near_freezing_C/T{tc}_W{w}"),
+                    r[col(&fh, "Twb_psy")],
+                    twb,
+                    2e-3,
+                    wall,
+                )
+                .param("source", "PsychroLib 2.5 GetTWetBulbFromHumRatio"),
+            ),
+            Err(e) => out.push(Quantity::absolute(
+                C,
+                format!("wet_bulb_near_freezing_C/T{tc}_W{w}: {e}"),
+                r[col(&fh, "Twb_psy")],
+                f64::NAN,
+                2e-3,
+                wall,
+            )),
+        }
+    }
     out
 }
 
