@@ -5,7 +5,7 @@
 //! 10 mm pieces along the profile), in one run: the engine's time split and
 //! the walls' share of the step.
 //!
-//! `cargo run --release --example wall_share -- SCENE CHECKPOINT [STEPS] [AROUND]`
+//! `cargo run --release --example wall_share -- SCENE CHECKPOINT [STEPS] [AROUND] [WARMUP]`
 
 use std::path::Path;
 
@@ -14,8 +14,8 @@ use granflow_dem::{Dem, DemState};
 use granflow_walls::tessellate::revolve;
 use granflow_walls::{Geometry, MeshWall, Wall, WallSet};
 
-fn run(label: &str, dem: &mut Dem, steps: usize) -> Result<(), Box<dyn std::error::Error>> {
-    dem.run(20)?;
+fn run(label: &str, dem: &mut Dem, warmup: usize, steps: usize) -> Result<(), Box<dyn std::error::Error>> {
+    dem.run(warmup)?;
     let before = dem.timing();
     let r0 = dem.stats().rebuilds;
     let t = std::time::Instant::now();
@@ -49,6 +49,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .ok_or("usage: SCENE CHECKPOINT [STEPS] [AROUND]")?;
     let steps: usize = args.get(3).map_or(Ok(500), |s| s.parse())?;
     let around: usize = args.get(4).map_or(Ok(256), |s| s.parse())?;
+    // Steps before the timing: a bed switched onto facets (inside the true
+    // surface by up to the sagitta, 11 um at 256 segments on 0.15 m) is
+    // pushed off them first; the timing starts once that has died out.
+    let warmup: usize = args.get(5).map_or(Ok(2000), |s| s.parse())?;
     let sim = checkpoint::read(Path::new(ckpt), scene.clone())?;
     let state: DemState = sim.dem().state();
     let model = granflow::simulation::contact_model(&scene)?;
@@ -59,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         sim.apparatus.walls.walls().len()
     );
     let mut analytic = Dem::from_state(state.clone(), sim.apparatus.walls.clone(), model, cfg)?;
-    run("analytic walls", &mut analytic, steps)?;
+    run("analytic walls", &mut analytic, warmup, steps)?;
     // The same chamber as one mesh.
     let a = &scene.apparatus;
     let top = scene.chamber_top();
@@ -108,6 +112,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut s2 = state;
     s2.wall_histories.iter_mut().for_each(|h| h.clear());
     let mut meshed = Dem::from_state(s2, walls, model, cfg)?;
-    run("the chamber as one triangle mesh", &mut meshed, steps)?;
+    run("the chamber as one triangle mesh", &mut meshed, warmup, steps)?;
     Ok(())
 }

@@ -77,7 +77,7 @@ dump d all custom 1 bed.dump x y z radius
 run 1
 IN
   } > "$work/in.pour"
-  (cd "$work" && liggghts -in in.pour -log pour.log -echo none -screen none >/dev/null 2>&1)
+  (cd "$work" && liggghts -in in.pour -log pour.log -echo none -screen pour.screen >/dev/null 2>&1)  # -screen none crashes LIGGGHTS 3.8
   awk 'f {print $1, $2, $3, $4} /ITEM: ATOMS/ {f = 1}' "$work/bed.dump" | head -n "$n" > "$bed"
   echo "poured and settled $(wc -l < "$bed") particles into $bed"
 fi
@@ -99,7 +99,7 @@ thermo 1000
 run 100
 run ${steps}
 IN
-} | sed "s|^atom_modify map array|atom_modify map array\nread_data bed.data|" | grep -v '^$' > "$work/in.time"
+} | sed "s|^units si|units si\nread_data bed.data|" | grep -v "^$" > "$work/in.time"
 rate_l() { # procs -> particle-steps/s
   (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.time -log none -echo none -screen "screen.$1" >/dev/null 2>&1)
   awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} END {printf "%.4e %d %s\n", n*s/t, n, t}' "$work/screen.$1"
