@@ -14,7 +14,12 @@ use granflow_dem::{Dem, DemState};
 use granflow_walls::tessellate::revolve;
 use granflow_walls::{Geometry, MeshWall, Wall, WallSet};
 
-fn run(label: &str, dem: &mut Dem, warmup: usize, steps: usize) -> Result<(), Box<dyn std::error::Error>> {
+fn run(
+    label: &str,
+    dem: &mut Dem,
+    warmup: usize,
+    steps: usize,
+) -> Result<(), Box<dyn std::error::Error>> {
     dem.run(warmup)?;
     let before = dem.timing();
     let r0 = dem.stats().rebuilds;
@@ -112,6 +117,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut s2 = state;
     s2.wall_histories.iter_mut().for_each(|h| h.clear());
     let mut meshed = Dem::from_state(s2, walls, model, cfg)?;
-    run("the chamber as one triangle mesh", &mut meshed, warmup, steps)?;
+    run(
+        "the chamber as one triangle mesh",
+        &mut meshed,
+        warmup,
+        steps,
+    )?;
     Ok(())
 }

@@ -13,9 +13,10 @@
 //! after the filling, so no generator state is kept.
 //!
 //! A checkpoint of another scene is refused with the first key that
-//! differs (the duration, threads, outputs, checkpoints and limits may
-//! change between runs); one of another format version, or truncated, or
-//! damaged, is refused with what was found.
+//! differs (the duration, start-up, threads, outputs, checkpoints, limits
+//! and filling may change between runs; from a settled bed, before the gas
+//! starts, the gas, spray, distributor and nozzle flows too); one of another
+//! format version, or truncated, or damaged, is refused with what was found.
 
 pub mod bytes;
 
@@ -374,18 +375,32 @@ fn flatten(text: &str) -> Vec<(String, String)> {
     out
 }
 
-/// The first key (outside [`MAY_CHANGE`]) where two resolved scenes differ.
-fn first_difference(stored: &str, current: &str) -> Option<String> {
+/// Keys that a settled bed (a checkpoint before the gas starts) does not
+/// depend on: a run may start its gas from it with other values.
+const SETTLED_MAY_CHANGE: [&str; 7] = [
+    "gas.",
+    "spray.",
+    "scene.gas_dt",
+    "apparatus.distributor.",
+    "apparatus.nozzle.flow_rate",
+    "apparatus.nozzle.exit_area",
+    "apparatus.nozzle.momentum_",
+];
+
+/// The first key (outside [`MAY_CHANGE`], and for a settled bed outside
+/// [`SETTLED_MAY_CHANGE`]) where two resolved scenes differ.
+fn first_difference(stored: &str, current: &str, settled: bool) -> Option<String> {
     // The stored scene with this build's defaults for keys it did not have
     // (a key added since takes its default, the old behaviour).
     let stored = Scene::parse(stored, "checkpoint")
         .map(|s| s.resolved_toml())
         .unwrap_or_else(|_| stored.to_string());
     let (a, b) = (flatten(&stored), flatten(current));
+    let matches =
+        |k: &str, m: &str| k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m));
     let relevant = |k: &str| {
-        !MAY_CHANGE
-            .iter()
-            .any(|m| k == *m || (m.ends_with('.') && k.starts_with(m)))
+        !MAY_CHANGE.iter().any(|m| matches(k, m))
+            && !(settled && SETTLED_MAY_CHANGE.iter().any(|m| matches(k, m)))
     };
     let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
     let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
@@ -432,10 +447,10 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
     let read = |r: &mut Reader| -> Result<Simulation, ReadError> {
         let _writer = r.str("granflow version")?;
         let stored = r.str("scene")?;
-        if let Some(d) = first_difference(&stored, &scene.resolved_toml()) {
+        let coupled = r.u8("phase")? != 0;
+        if let Some(d) = first_difference(&stored, &scene.resolved_toml(), !coupled) {
             return Err(ReadError(d));
         }
-        let coupled = r.u8("phase")? != 0;
         let time = r.f64("time")?;
         let settle_time = r.f64("settle time")?;
         let dem_steps = r.u64("dem steps")?;
