@@ -197,12 +197,25 @@ fn bad_checkpoints_are_refused() {
         .err()
         .expect("refused");
     assert!(e.to_string().contains("material.friction"), "{e}");
-    let mut longer = scene;
+    let mut longer = scene.clone();
     longer.scene.duration = 1.0;
     assert!(
         checkpoint::from_bytes(&bytes, longer, "ok.ckpt").is_ok(),
         "a longer run continues"
     );
+    // A settled bed (before the gas) starts gas of other settings; a
+    // coupled checkpoint does not.
+    let mut settled_bed = Simulation::new(scene.clone()).expect("builds");
+    settled_bed.settle(|_, _| {}).expect("settles");
+    let bed = checkpoint::to_bytes(&settled_bed);
+    let mut other_gas = scene.clone();
+    other_gas.apparatus.nozzle.momentum_radius = 0.004;
+    other_gas.gas.ramp_time = 0.01;
+    assert!(checkpoint::from_bytes(&bed, other_gas.clone(), "bed.ckpt").is_ok());
+    let e = checkpoint::from_bytes(&bytes, other_gas, "run.ckpt")
+        .err()
+        .expect("refused");
+    assert!(e.to_string().contains("momentum_radius"), "{e}");
     for cut in [0, 8, 12, 40, bytes.len() - 9] {
         assert!(checkpoint::from_bytes(&bytes[..cut], tiny(), "cut").is_err());
     }
