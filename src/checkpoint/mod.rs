@@ -399,8 +399,9 @@ fn first_difference(stored: &str, current: &str, settled: bool) -> Option<String
     let matches =
         |k: &str, m: &str| k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m));
     let relevant = |k: &str| {
-        !MAY_CHANGE.iter().any(|m| matches(k, m))
-            && !(settled && SETTLED_MAY_CHANGE.iter().any(|m| matches(k, m)))
+        let may_change = MAY_CHANGE.iter().any(|m| matches(k, m));
+        let settled_may_change = settled && SETTLED_MAY_CHANGE.iter().any(|m| matches(k, m));
+        !(may_change || settled_may_change)
     };
     let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
     let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
