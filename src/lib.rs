@@ -20,6 +20,7 @@ pub mod apparatus;
 pub mod check;
 pub mod checkpoint;
 pub mod error;
+pub mod heat;
 pub mod output;
 pub mod report;
 pub mod run;

@@ -223,6 +223,7 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
                 wall.elapsed().as_secs_f64(),
                 rate(&sim),
             ));
+            sim.record_heat();
             next_row += every;
         }
         if sim.time >= next_vtk - half {

@@ -9,7 +9,11 @@
 //!    step), and every `spray.sample_every` steps `spray zone` (residence,
 //!    passes, tube entries) and `deposition` (Eq. 6-7);
 //! 3. `sources to gas`: eps and the drag impulses as momentum sources;
-//! 4. `gas`: one gas step.
+//! 4. `heat and vapour` (scenes with `[heat]`): the suspension deposited
+//!    since the last exchange into the films, then each particle's film,
+//!    temperature and moisture against the gas at its cells, the heat and
+//!    vapour back to those cells (see [`crate::heat`]);
+//! 5. `gas`: one gas step (momentum, pressure, temperature, humidity).
 //!
 //! A scene without gas runs only the DEM and spray stages; one without a
 //! spray skips those; a stage that is not in the scene costs nothing.
@@ -33,6 +37,7 @@ use nalgebra::Vector3;
 
 use crate::apparatus::{self, Apparatus};
 use crate::error::SceneError;
+use crate::heat::Heat;
 use crate::scene::{Scene, WallKey};
 
 /// Wall time per stage (s).
@@ -50,13 +55,15 @@ pub struct StageTimes {
     pub deposition: f64,
     /// eps and momentum sources to the gas.
     pub sources_to_gas: f64,
+    /// Heat and vapour exchange (films, particle temperature and moisture).
+    pub heat: f64,
     /// Gas steps.
     pub gas: f64,
 }
 
 impl StageTimes {
     /// `(name, seconds)` of every stage, in step order.
-    pub fn list(&self) -> [(&'static str, f64); 7] {
+    pub fn list(&self) -> [(&'static str, f64); 8] {
         [
             ("gas at particles", self.gas_at_particles),
             ("gas forces", self.gas_forces),
@@ -65,6 +72,7 @@ impl StageTimes {
             ("deposition", self.deposition),
             ("sources to gas", self.sources_to_gas),
             ("gas", self.gas),
+            ("heat and vapour", self.heat),
         ]
     }
 
@@ -116,7 +124,8 @@ pub struct Spray {
     pub totals: LiquidTotals,
     /// Particles in the zone at the last sample.
     pub in_zone: usize,
-    refuses: Vec<bool>,
+    /// Particles that refuse liquid (covered films), by id.
+    pub(crate) refuses: Vec<bool>,
 }
 
 /// The gas balance of the last gas step (m3/s).
@@ -202,6 +211,8 @@ pub struct Simulation {
     pub spray: Option<Spray>,
     /// Entries into the draft tube (Wurster), by particle id.
     pub tube_tracker: Option<ResidenceTracker>,
+    /// Films, particle temperature and moisture, if the scene has heat.
+    pub heat: Option<Heat>,
     /// Wall time per stage.
     pub timers: StageTimes,
     /// Coupled time since the gas started (s).
@@ -347,12 +358,30 @@ impl Simulation {
             .map(|_| ResidenceTracker::new(n, Membership::Centre, 1))
             .transpose()
             .map_err(|e| SceneError::physics("draft tube tracker", e))?;
+        let p = &dem.particles;
+        let (mut d, mut m) = (vec![0.0; n], vec![0.0; n]);
+        for i in 0..n {
+            let id = p.id[i] as usize;
+            if id >= n {
+                return Err(SceneError::physics(
+                    "heat",
+                    format!("particle id {id} beyond the batch of {n}"),
+                ));
+            }
+            d[id] = 2.0 * p.radius[i];
+            m[id] = p.mass[i];
+        }
+        let mut heat = Heat::new(&scene, &d, &m, apparatus.gas_density)?;
+        if let Some(h) = &mut heat {
+            h.set_exchange_every(scene.heat.exchange_every);
+        }
         Ok(Self {
             scene,
             apparatus,
             engine: Engine::Dem(dem),
             spray,
             tube_tracker,
+            heat,
             timers: StageTimes::default(),
             time: 0.0,
             settle_time: 0.0,
@@ -434,7 +463,7 @@ impl Simulation {
 
     /// Build the gas on the apparatus's mesh (inlet at the ramp's start)
     /// with the nozzle installed.
-    pub fn build_gas(&self) -> Result<Gas, SceneError> {
+    pub fn build_gas(&mut self) -> Result<Gas, SceneError> {
         let frac = self.ramp_fraction(self.time + self.scene.scene.gas_dt);
         let mut gas = Gas::new(
             self.apparatus.mesh.clone(),
@@ -443,6 +472,9 @@ impl Simulation {
         )
         .map_err(|e| SceneError::physics("gas", e))?;
         self.apparatus.install_nozzle(&mut gas)?;
+        if let Some(h) = &mut self.heat {
+            h.install(&mut gas);
+        }
         Ok(gas)
     }
 
@@ -471,6 +503,9 @@ impl Simulation {
             unreachable!("checked: not coupled");
         };
         let c = Coupling::new(dem, gas, cfg).map_err(|e| SceneError::physics("coupling", e))?;
+        if let Some(h) = &mut self.heat {
+            h.start(&c.gas);
+        }
         self.engine = Engine::Coupled(Box::new(c));
         // The stage timers count the coupled run; the settling is apart.
         self.settle_wall_s += self.timers.dem;
@@ -541,6 +576,11 @@ impl Simulation {
             let t = Instant::now();
             self.sources_to_gas()?;
             self.timers.sources_to_gas += t.elapsed().as_secs_f64();
+            if self.heat.is_some() {
+                let t = Instant::now();
+                self.heat_and_vapour()?;
+                self.timers.heat += t.elapsed().as_secs_f64();
+            }
             let t = Instant::now();
             self.gas_step()?;
             self.timers.gas += t.elapsed().as_secs_f64();
@@ -660,9 +700,50 @@ impl Simulation {
             .map_err(|e| SceneError::physics("sources to gas", e))
     }
 
+    /// The exchange of heat and vapour, when due: deposited suspension to
+    /// the films, each film against the gas, the sources onto the gas.
+    fn heat_and_vapour(&mut self) -> Result<(), SceneError> {
+        let gas_dt = self.scene.scene.gas_dt;
+        let Engine::Coupled(c) = &mut self.engine else {
+            return Ok(());
+        };
+        let Some(h) = &mut self.heat else {
+            return Ok(());
+        };
+        if !h.exchange_due(self.intervals + 1) {
+            return Ok(());
+        }
+        if let Some(s) = &mut self.spray {
+            h.feed_films(&s.deposited)?;
+        }
+        let dt = self.scene.heat.exchange_every as f64 * gas_dt;
+        let p = &c.dem.particles;
+        let (ids, v) = (&p.id, &p.velocity);
+        let coupling: &Coupling = c;
+        h.exchange(
+            &coupling.gas,
+            p.len(),
+            |i| coupling.particle_cells(i),
+            |i| {
+                let (eps, u) = coupling.frozen_gas(i);
+                (ids[i] as usize, eps, (u - v[i]).norm())
+            },
+            dt,
+        )?;
+        h.apply_sources(&mut c.gas);
+        if let Some(s) = &mut self.spray {
+            for (id, r) in s.refuses.iter_mut().enumerate() {
+                *r = h.covered(id);
+            }
+        }
+        Ok(())
+    }
+
     fn gas_step(&mut self) -> Result<(), SceneError> {
         let nozzle = self.apparatus.nozzle.flow;
-        let c = self.coupling();
+        let Engine::Coupled(c) = &mut self.engine else {
+            unreachable!("a coupled stage runs only when coupled")
+        };
         let before = c.gas.gas_volume();
         let report = c.gas_step().map_err(|e| SceneError::physics("gas", e))?;
         let dt = c.gas.config().dt;
@@ -672,6 +753,9 @@ impl Simulation {
             outlet: apparatus::outlet_flow(&c.gas),
             accumulation: (c.gas.gas_volume() - before) / dt,
         };
+        if let Some(h) = &mut self.heat {
+            h.after_gas_step(&c.gas);
+        }
         self.last = IntervalState {
             clamped_volume: report.clamped_volume,
             gas: balance,
@@ -679,6 +763,33 @@ impl Simulation {
             pressure_iterations: report.gas.pressure.iterations,
         };
         Ok(())
+    }
+
+    /// The spray's suspension totals for the heat balances: (sprayed,
+    /// overspray and lost, deposited but not yet in a film) (kg).
+    pub fn suspension_totals(&self) -> (f64, f64, f64) {
+        match (&self.spray, &self.heat) {
+            (Some(s), Some(h)) => {
+                let pending: f64 = s.deposited.iter().zip(&h.taken).map(|(d, t)| d - t).sum();
+                (
+                    s.totals.sprayed,
+                    s.totals.overspray + s.totals.refused_lost,
+                    pending,
+                )
+            }
+            _ => (0.0, 0.0, 0.0),
+        }
+    }
+
+    /// Record the heat outputs now (at each time-series row).
+    pub fn record_heat(&mut self) {
+        let spray = self.suspension_totals();
+        let stats = self.time - self.scene.scene.startup;
+        let mut times = self.scene.heat.moisture_times.clone();
+        times.sort_by(f64::total_cmp);
+        if let (Some(h), Engine::Coupled(c)) = (&mut self.heat, &self.engine) {
+            h.record(&c.gas, self.time, stats, &times, spray);
+        }
     }
 
     /// Particle-steps done since the gas started.

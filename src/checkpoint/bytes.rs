@@ -95,6 +95,10 @@ impl<'a> Reader<'a> {
     pub fn new(bytes: &'a [u8]) -> Self {
         Self { bytes, at: 0 }
     }
+    /// Move to byte `at` (at most the end).
+    pub fn skip_to(&mut self, at: usize) {
+        self.at = at.min(self.bytes.len());
+    }
     /// Bytes read so far.
     pub fn position(&self) -> usize {
         self.at

@@ -338,6 +338,15 @@ pub fn to_bytes(sim: &Simulation) -> Vec<u8> {
         }
         None => w.u8(0),
     }
+    // Heat (added within format version 1: a checkpoint without it ends
+    // here, and a scene without heat reads it as absent).
+    match &sim.heat {
+        Some(h) if sim.coupled() => {
+            w.u8(1);
+            h.write_state(&mut w);
+        }
+        _ => w.u8(0),
+    }
     let sum = fnv1a(&w.bytes);
     w.u64(sum);
     w.bytes
@@ -377,9 +386,10 @@ fn flatten(text: &str) -> Vec<(String, String)> {
 
 /// Keys that a settled bed (a checkpoint before the gas starts) does not
 /// depend on: a run may start its gas from it with other values.
-const SETTLED_MAY_CHANGE: [&str; 7] = [
+const SETTLED_MAY_CHANGE: [&str; 8] = [
     "gas.",
     "spray.",
+    "heat.",
     "scene.gas_dt",
     "apparatus.distributor.",
     "apparatus.nozzle.flow_rate",
@@ -483,6 +493,16 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
         } else {
             None
         };
+        let heat_at = if r.position() < body.len() && r.u8("heat flag")? != 0 {
+            Some(r.position())
+        } else {
+            None
+        };
+        let mut heat_state = Vec::new();
+        if let Some(at) = heat_at {
+            heat_state = body[at..].to_vec();
+            r.skip_to(body.len());
+        }
         if r.position() != body.len() {
             return Err(ReadError(format!(
                 "{} bytes left over before the checksum",
@@ -512,6 +532,7 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
                 &mut timers.deposition,
                 &mut timers.sources_to_gas,
                 &mut timers.gas,
+                &mut timers.heat,
             ];
             for (slot, v) in slots.into_iter().zip(&times) {
                 *slot = *v;
@@ -549,6 +570,29 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
             if let (Some(tr), Some(t)) = (&mut sim.tube_tracker, tube) {
                 *tr = ResidenceTracker::from_state(t, granflow_spray::Membership::Centre, 1)
                     .map_err(|e| SceneError::physics("tube tracker (restoring)", e))?;
+            }
+            match (&mut sim.heat, heat_at.is_some(), coupled) {
+                (Some(h), true, _) => {
+                    let mut hr = Reader::new(&heat_state);
+                    h.read_state(&mut hr)
+                        .map_err(|e| SceneError::physics("heat (restoring)", e.0))?;
+                    if hr.position() != heat_state.len() {
+                        return Err(SceneError::physics(
+                            "heat (restoring)",
+                            format!("{} bytes left over", heat_state.len() - hr.position()),
+                        ));
+                    }
+                    if let Engine::Coupled(c) = &mut sim.engine {
+                        h.apply_sources(&mut c.gas);
+                    }
+                }
+                (Some(_), false, true) => {
+                    return Err(SceneError::physics(
+                        "heat (restoring)",
+                        "the checkpoint of a coupled run has no heat state (written by a scene without [heat])",
+                    ));
+                }
+                _ => {}
             }
             Ok(sim)
         };

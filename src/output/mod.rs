@@ -14,6 +14,7 @@
 //! - `summary.json`: the run's numbers (circulation, RTD, balances, speed);
 //! - `settled.ckpt` and `checkpoint.ckpt` (see [`crate::checkpoint`]).
 
+pub mod heat_plots;
 pub mod plot;
 pub mod series;
 pub mod vtk;
@@ -316,6 +317,7 @@ impl Output {
             );
         }
         self.write("cycle_times.csv", cycles.as_bytes())?;
+        self.finish_heat(sim, &mut summary)?;
         if sim.scene.output.plots && !self.rows.is_empty() {
             plot::series_png(
                 &self.dir.join("timeseries.png"),
@@ -331,6 +333,124 @@ impl Output {
         let text = serde_json::to_string_pretty(&v).unwrap_or_default();
         self.write("summary.json", text.as_bytes())?;
         Ok(v)
+    }
+}
+
+impl Output {
+    /// The heat run's files: `heat_series.csv`, `moisture.csv`,
+    /// `humidity_height_time.csv` and their plots; its summary entries.
+    fn finish_heat(
+        &self,
+        sim: &Simulation,
+        summary: &mut Map<String, Value>,
+    ) -> Result<(), SceneError> {
+        use crate::heat::records::{histogram, layers_csv, moisture_csv};
+        let (Some(h), Some(g)) = (&sim.heat, sim.gas()) else {
+            return Ok(());
+        };
+        let r = &h.records;
+        let mut s = String::from(crate::heat::HeatRow::HEADER);
+        s.push('\n');
+        for row in &r.rows {
+            s.push_str(&row.csv());
+            s.push('\n');
+        }
+        self.write("heat_series.csv", s.as_bytes())?;
+        let full = h
+            .particles
+            .first()
+            .map_or(0.0, |p| p.full_cover_mass(&h.film) / p.dry_mass);
+        let bins = sim.scene.heat.moisture_bins;
+        self.write("moisture.csv", moisture_csv(r, bins, full).as_bytes())?;
+        let m = g.mesh();
+        let z: Vec<f64> = (0..m.n()[2] as isize)
+            .map(|k| m.centre([0, 0, k]).z)
+            .collect();
+        self.write("humidity_height_time.csv", layers_csv(r, &z).as_bytes())?;
+        let water = h.water_balance(g, sim.suspension_totals());
+        let energy = h.energy_balance(g);
+        let max_abs = |f: fn(&crate::heat::HeatRow) -> f64| {
+            r.rows
+                .iter()
+                .map(|x| f(x).abs())
+                .fold(water.relative.abs().max(0.0), f64::max)
+        };
+        summary.insert(
+            "heat".into(),
+            json!({
+                "water_balance": {"in_kg": water.inflow, "out_kg": water.outflow, "held_kg": water.accumulation, "residual_kg": water.residual, "relative": water.relative},
+                "energy_balance": {"in_j": energy.inflow, "out_j": energy.outflow, "held_j": energy.accumulation, "residual_j": energy.residual, "relative": energy.relative},
+                "max_water_residual": max_abs(|x| x.water_residual),
+                "max_energy_residual": r.rows.iter().map(|x| x.energy_residual.abs()).fold(energy.relative.abs(), f64::max),
+                "evaporated_kg": h.totals.evaporated,
+                "water_to_films_kg": h.totals.water_to_films,
+                "refused_kg": h.totals.refused,
+                "liquid_on_particles_kg": h.film_water(),
+                "mean_particle_temperature_k": h.mean_temperature(),
+                "last_evaporation_kg_s": h.last.evaporation,
+                "outlet_temperature_k": r.rows.last().map(|x| x.outlet_temperature),
+                "outlet_humidity": r.rows.last().map(|x| x.outlet_humidity),
+                "exchanges": h.exchanges(),
+            }),
+        );
+        if sim.scene.output.plots && !r.layers.is_empty() {
+            let io = |f: &str| {
+                let f = f.to_string();
+                move |e: String| SceneError::Io {
+                    file: f,
+                    message: e,
+                }
+            };
+            let hi = r
+                .moisture
+                .iter()
+                .flat_map(|(_, v)| v.iter().copied())
+                .fold(full, f64::max);
+            let curves: Vec<(f64, Vec<usize>)> = r
+                .moisture
+                .iter()
+                .map(|(t, v)| (*t, histogram(v, bins, hi)))
+                .collect();
+            if !curves.is_empty() {
+                heat_plots::moisture_png(
+                    &self.dir.join("moisture.png"),
+                    &format!("{}: particle moisture content", sim.scene.scene.name),
+                    hi,
+                    &curves,
+                )
+                .map_err(io("moisture.png"))?;
+            }
+            let times: Vec<f64> = r.layers.iter().map(|l| l.0).collect();
+            let ys: Vec<Vec<f64>> = r.layers.iter().map(|l| l.1.clone()).collect();
+            heat_plots::height_time_png(
+                &self.dir.join("humidity_height_time.png"),
+                &format!("{}: gas humidity", sim.scene.scene.name),
+                "Y kg/kg",
+                &times,
+                &z,
+                &ys,
+            )
+            .map_err(io("humidity_height_time.png"))?;
+            let ts: Vec<Vec<f64>> = r
+                .layers
+                .iter()
+                .map(|l| {
+                    l.2.iter()
+                        .map(|t| t + granflow_psychro::film::T_REF)
+                        .collect()
+                })
+                .collect();
+            heat_plots::height_time_png(
+                &self.dir.join("temperature_height_time.png"),
+                &format!("{}: gas temperature", sim.scene.scene.name),
+                "T K",
+                &times,
+                &z,
+                &ts,
+            )
+            .map_err(io("temperature_height_time.png"))?;
+        }
+        Ok(())
     }
 }
 

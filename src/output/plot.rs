@@ -11,7 +11,7 @@ use super::series::Observation;
 
 const FONT: &[u8] = include_bytes!("../../book/fonts/DejaVuSans.ttf");
 
-fn font() -> Result<(), String> {
+pub(crate) fn font() -> Result<(), String> {
     plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
         .map_err(|_| "cannot load the embedded font".to_string())
 }

@@ -102,6 +102,28 @@ pub fn particles_vtp(sim: &Simulation) -> Vec<u8> {
             values: by_id(&|id| s.deposited.get(id).copied().unwrap_or(0.0)),
         });
     }
+    if let Some(h) = &sim.heat {
+        let at = |f: &dyn Fn(&granflow_psychro::WetParticle) -> f64| -> Vec<f64> {
+            p.id.iter()
+                .map(|&id| f(&h.particles[id as usize]))
+                .collect()
+        };
+        arrays.push(Array {
+            name: "temperature".into(),
+            components: 1,
+            values: at(&|w| w.temperature),
+        });
+        arrays.push(Array {
+            name: "moisture".into(),
+            components: 1,
+            values: at(&|w| w.moisture()),
+        });
+        arrays.push(Array {
+            name: "film_mass".into(),
+            components: 1,
+            values: at(&|w| w.film_mass),
+        });
+    }
     let points = Array {
         name: "Points".into(),
         components: 3,
@@ -196,6 +218,20 @@ pub fn gas_vti(gas: &Gas) -> Vec<u8> {
                 .collect(),
         },
     ];
+    let mut arrays = arrays;
+    // Scalars (temperature as T - 273.15 K is written in K).
+    for sc in &gas.scalars {
+        let (name, shift) = match sc.name.as_str() {
+            crate::heat::TEMPERATURE => ("temperature".to_string(), granflow_psychro::film::T_REF),
+            crate::heat::HUMIDITY => ("humidity".to_string(), 0.0),
+            other => (other.to_string(), 0.0),
+        };
+        arrays.push(Array {
+            name,
+            components: 1,
+            values: cells.iter().map(|&c| sc.values[c] + shift).collect(),
+        });
+    }
     let (xml, data) = appended(&arrays, "        ", &[]);
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");

@@ -265,6 +265,31 @@ impl MembershipKey {
     }
 }
 
+/// `heat.correlation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CorrelationKey {
+    /// Ranz & Marshall (1952), single sphere.
+    #[default]
+    RanzMarshall,
+    /// Gunn (1978), fixed and fluidized beds.
+    Gunn,
+    /// Wakao & Kaguei (1982), packed beds.
+    WakaoKaguei,
+}
+
+impl CorrelationKey {
+    /// The psychro crate's correlation.
+    pub fn correlation(&self) -> granflow_psychro::NusseltCorrelation {
+        use granflow_psychro::NusseltCorrelation as N;
+        match self {
+            CorrelationKey::RanzMarshall => N::RanzMarshall,
+            CorrelationKey::Gunn => N::Gunn,
+            CorrelationKey::WakaoKaguei => N::WakaoKaguei,
+        }
+    }
+}
+
 impl super::ContactSection {
     /// The contact specification with the material's restitution and
     /// friction.

@@ -44,6 +44,10 @@ pub struct Scene {
     /// The spray zone and deposition.
     #[serde(default)]
     pub spray: SpraySection,
+    /// Heat and mass transfer: films, particle temperature and moisture,
+    /// gas temperature and humidity.
+    #[serde(default)]
+    pub heat: HeatSection,
     /// Pouring and settling the batch.
     #[serde(default)]
     pub filling: FillingSection,
@@ -405,6 +409,92 @@ impl Default for SpraySection {
             sample_every: d_sample_every(),
         }
     }
+}
+
+/// `[heat]`: the liquid film on each particle (Eq. 8-11 of the seed
+/// paper, `granflow-psychro`'s film model), each particle's temperature
+/// and moisture, and the gas temperature and humidity as transported
+/// fields. Temperatures in K; humidities as moisture content Y (kg vapour
+/// per kg dry air).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeatSection {
+    /// Model heat and mass transfer.
+    #[serde(default)]
+    pub enabled: bool,
+    /// Moisture content of the fluidization air at the plate (kg/kg).
+    #[serde(default = "d_humidity")]
+    pub humidity: f64,
+    /// Temperature of the nozzle's atomizing air (K; default the
+    /// fluidization air's, `gas.temperature`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nozzle_temperature: Option<f64>,
+    /// Moisture content of the atomizing air (kg/kg; default `humidity`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nozzle_humidity: Option<f64>,
+    /// Temperature of the batch when the gas starts (K; default the air's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particle_temperature: Option<f64>,
+    /// Film thickness L (m; the paper's 0.1 mm): the film spreads at this
+    /// thickness; a particle covered whole takes no more liquid.
+    #[serde(default = "d_film")]
+    pub film_thickness: f64,
+    /// Solids mass fraction of the suspension (0: water).
+    #[serde(default)]
+    pub solids_fraction: f64,
+    /// Temperature of the sprayed suspension (K).
+    #[serde(default = "d_suspension_temperature")]
+    pub suspension_temperature: f64,
+    /// Heat and mass transfer correlation.
+    #[serde(default)]
+    pub correlation: CorrelationKey,
+    /// Exchange every this many gas steps.
+    #[serde(default = "d_one")]
+    pub exchange_every: usize,
+    /// Times (s of statistics time) of the moisture histograms.
+    #[serde(default = "d_moisture_times")]
+    pub moisture_times: Vec<f64>,
+    /// Bins of the moisture histograms.
+    #[serde(default = "d_moisture_bins")]
+    pub moisture_bins: usize,
+}
+
+impl Default for HeatSection {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            humidity: d_humidity(),
+            nozzle_temperature: None,
+            nozzle_humidity: None,
+            particle_temperature: None,
+            film_thickness: d_film(),
+            solids_fraction: 0.0,
+            suspension_temperature: d_suspension_temperature(),
+            correlation: CorrelationKey::default(),
+            exchange_every: 1,
+            moisture_times: d_moisture_times(),
+            moisture_bins: d_moisture_bins(),
+        }
+    }
+}
+
+fn d_humidity() -> f64 {
+    0.005
+}
+fn d_film() -> f64 {
+    1.0e-4
+}
+fn d_suspension_temperature() -> f64 {
+    293.15
+}
+fn d_one() -> usize {
+    1
+}
+fn d_moisture_times() -> Vec<f64> {
+    vec![5.0, 10.0, 20.0, 30.0]
+}
+fn d_moisture_bins() -> usize {
+    40
 }
 
 /// `[filling]`.

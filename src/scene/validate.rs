@@ -42,6 +42,7 @@ impl Scene {
         self.validate_gas()?;
         self.validate_apparatus()?;
         self.validate_spray()?;
+        self.validate_heat()?;
         self.validate_rest()?;
         Ok(())
     }
@@ -503,6 +504,99 @@ impl Scene {
                 above("spray.radius", s.radius, 0.0, 10.0, "m")?;
             }
             super::ZoneShapeKey::Cone => {}
+        }
+        Ok(())
+    }
+
+    fn validate_heat(&self) -> Result<(), SceneError> {
+        let h = &self.heat;
+        if !h.enabled {
+            return Ok(());
+        }
+        if !self.gas.enabled {
+            return Err(SceneError::value(
+                "heat.enabled",
+                true,
+                "heat and mass transfer needs the gas (gas.enabled = true)",
+            ));
+        }
+        // Films freeze below 0 C (the film model refuses ice); the film
+        // model's gas range ends at 450 K.
+        let t_range =
+            |key: &str, t: f64| range(key, t, 273.16, 450.0, "K (liquid films, 0 to 177 C)");
+        t_range("gas.temperature", self.gas.temperature)?;
+        let air = granflow_psychro::Psychrometrics::new(self.gas.pressure)
+            .map_err(|e| SceneError::value("gas.pressure", self.gas.pressure, e.to_string()))?;
+        let saturated = |key: &str, t: f64, y: f64| -> Result<(), SceneError> {
+            let ys = air
+                .saturation_humidity_ratio(t)
+                .map_err(|e| SceneError::value(key, y, e.to_string()))?;
+            if !(y.is_finite() && y >= 0.0 && y <= ys) {
+                return Err(SceneError::value(
+                    key,
+                    y,
+                    format!("expected 0 to the saturation moisture content {ys:.5} kg/kg at {t} K"),
+                ));
+            }
+            Ok(())
+        };
+        saturated("heat.humidity", self.gas.temperature, h.humidity)?;
+        let tn = h.nozzle_temperature.unwrap_or(self.gas.temperature);
+        t_range("heat.nozzle_temperature", tn)?;
+        saturated(
+            "heat.nozzle_humidity",
+            tn,
+            h.nozzle_humidity.unwrap_or(h.humidity),
+        )?;
+        t_range(
+            "heat.particle_temperature",
+            h.particle_temperature.unwrap_or(self.gas.temperature),
+        )?;
+        t_range("heat.suspension_temperature", h.suspension_temperature)?;
+        let r = 0.5
+            * self
+                .sizes()
+                .iter()
+                .map(|s| s[0])
+                .fold(f64::INFINITY, f64::min);
+        above(
+            "heat.film_thickness",
+            h.film_thickness,
+            0.0,
+            r,
+            "m (at most the smallest particle radius)",
+        )?;
+        if !(h.solids_fraction >= 0.0 && h.solids_fraction < 1.0) {
+            return Err(SceneError::value(
+                "heat.solids_fraction",
+                h.solids_fraction,
+                "expected a mass fraction in [0, 1)",
+            ));
+        }
+        if h.exchange_every == 0 || h.exchange_every > 1000 {
+            return Err(SceneError::value(
+                "heat.exchange_every",
+                h.exchange_every,
+                "expected 1 to 1000 gas steps",
+            ));
+        }
+        if h.moisture_bins == 0 || h.moisture_bins > 10_000 {
+            return Err(SceneError::value(
+                "heat.moisture_bins",
+                h.moisture_bins,
+                "expected 1 to 10,000",
+            ));
+        }
+        if let Some(t) = h
+            .moisture_times
+            .iter()
+            .find(|t| !(t.is_finite() && **t >= 0.0))
+        {
+            return Err(SceneError::value(
+                "heat.moisture_times",
+                t,
+                "expected times of 0 s or more",
+            ));
         }
         Ok(())
     }

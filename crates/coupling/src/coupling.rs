@@ -157,6 +157,22 @@ impl Coupling {
         })
     }
 
+    /// The cells of particle `i` (memory order) and their weights (summing
+    /// to one), as the eps and the momentum exchange use them: those of
+    /// the positions at the last [`Coupling::end_interval`]. Heat and
+    /// vapour sources spread with these weights conserve what the
+    /// particles give.
+    pub fn particle_cells(&self, i: usize) -> &[(u32, f64)] {
+        &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+    }
+
+    /// The gas fraction and gas velocity frozen at particle `i` (memory
+    /// order) for the present interval (see [`Coupling::begin_interval`]).
+    pub fn frozen_gas(&self, i: usize) -> (f64, Vector3<f64>) {
+        let (e, _, u, _) = self.frozen[i];
+        (e, u)
+    }
+
     /// The configuration.
     pub fn config(&self) -> &CouplingConfig {
         &self.cfg

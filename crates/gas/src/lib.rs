@@ -41,4 +41,6 @@ pub use boundary::{Boundary, Side};
 pub use error::GasError;
 pub use mesh::Mesh;
 pub use pressure::{Preconditioner, PressureSolver, SolveReport};
-pub use solver::{Gas, GasConfig, GasState, GasTiming, ModelForm, Scalar, StepReport};
+pub use solver::{
+    Gas, GasConfig, GasState, GasTiming, ModelForm, Scalar, ScalarBudget, StepReport,
+};

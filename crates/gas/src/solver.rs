@@ -101,6 +101,24 @@ pub struct Scalar {
     pub inlet: [f64; 6],
     /// Source `s` per unit volume (units of phi per second), mesh array.
     pub source: Vec<f64>,
+    /// The value the volume sources (jets, [`Gas::add_jet`]) carry in;
+    /// `None`: the local value (a uniform scalar stays uniform).
+    pub volume_value: Option<f64>,
+    /// What entered the gas since the scalar was added.
+    pub budget: ScalarBudget,
+}
+
+/// The cumulative budget of a scalar, in units of `phi m3` (the content
+/// `sum eps phi V`): the content changes by `boundary + source + volume`
+/// from step to step, to round-off (the face fluxes telescope).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ScalarBudget {
+    /// Net inflow through the mesh's sides, advection and diffusion.
+    pub boundary: f64,
+    /// The sources `s`: `sum s V dt`.
+    pub source: f64,
+    /// Carried in by the volume sources.
+    pub volume: f64,
 }
 
 /// Wall time of the gas step by part (s), summed over the steps.
@@ -365,8 +383,23 @@ impl Gas {
             diffusivity,
             inlet: [inlet; 6],
             source: vec![0.0; self.mesh.len()],
+            volume_value: None,
+            budget: ScalarBudget::default(),
         });
         self.scalars.len() - 1
+    }
+
+    /// The content `sum eps phi V` of scalar `k` over the open cells
+    /// (units of `phi m3`).
+    pub fn scalar_content(&self, k: usize) -> f64 {
+        let v = self.mesh.cell_volume();
+        let phi = &self.scalars[k].values;
+        self.compact
+            .iter()
+            .filter(|&&c| !self.mesh.is_solid(c))
+            .map(|&c| self.eps[c] * phi[c])
+            .sum::<f64>()
+            * v
     }
 
     /// A jet smaller than a cell: `flow` (m3/s) entering with `velocity`
@@ -1171,9 +1204,94 @@ impl Gas {
                     lap +=
                         (eh * (phi[c + sa] - phi[c]) - el * (phi[c] - phi[c - sa])) / (h[a] * h[a]);
                 }
-                -div + d * lap + src[c] + q[c] * phi[c]
+                -div + d * lap + src[c] + q[c] * sc.volume_value.unwrap_or(phi[c])
             })
             .collect()
+    }
+
+    /// The net inflow rate of a scalar through the mesh's sides (units of
+    /// `phi m3/s`): the terms of [`Gas::scalar_rate`] on the faces that
+    /// lie on a side, each as it enters that rate.
+    fn boundary_inflow(&self, phi: &[f64], sc: &Scalar, eps_next: &[f64]) -> f64 {
+        let mesh = &self.mesh;
+        let (h, s, n) = (mesh.h(), mesh.stride(), mesh.n());
+        let d = sc.diffusivity;
+        let v = mesh.cell_volume();
+        let flux = &self.flux;
+        let mut total = 0.0;
+        for a in 0..3 {
+            let sa = s[a];
+            let (p, q) = Side {
+                axis: a,
+                high: false,
+            }
+            .others();
+            for high in [false, true] {
+                for iq in 0..n[q] as isize {
+                    for ip in 0..n[p] as isize {
+                        let mut x = [0isize; 3];
+                        x[a] = if high { n[a] as isize - 1 } else { 0 };
+                        x[p] = ip;
+                        x[q] = iq;
+                        let c = mesh.idx(x[0], x[1], x[2]);
+                        if mesh.is_solid(c) {
+                            continue;
+                        }
+                        if high {
+                            let fh = c + sa;
+                            let vh = tvd(
+                                phi[c - sa],
+                                phi[c],
+                                phi[c + sa],
+                                phi[c + 2 * sa],
+                                flux[a][fh],
+                            );
+                            let eh = if mesh.is_solid(c + sa) || mesh.is_closed(a, c + sa) {
+                                0.0
+                            } else {
+                                0.5 * (eps_next[c] + eps_next[c + sa])
+                            };
+                            total += (-flux[a][fh] * vh / h[a]
+                                + d * eh * (phi[c + sa] - phi[c]) / (h[a] * h[a]))
+                                * v;
+                        } else {
+                            let fl = c;
+                            let vl = tvd(
+                                phi[c - 2 * sa],
+                                phi[c - sa],
+                                phi[c],
+                                phi[c + sa],
+                                flux[a][fl],
+                            );
+                            let el = if mesh.is_solid(c - sa) || mesh.is_closed(a, c) {
+                                0.0
+                            } else {
+                                0.5 * (eps_next[c] + eps_next[c - sa])
+                            };
+                            total += (flux[a][fl] * vl / h[a]
+                                - d * el * (phi[c] - phi[c - sa]) / (h[a] * h[a]))
+                                * v;
+                        }
+                    }
+                }
+            }
+        }
+        total
+    }
+
+    /// The rates of a scalar's sources `s` and of its volume sources at
+    /// `phi` (units of `phi m3/s`).
+    fn source_rates(&self, phi: &[f64], sc: &Scalar) -> (f64, f64) {
+        let v = self.mesh.cell_volume();
+        let (mut s, mut q) = (0.0, 0.0);
+        for &c in &self.compact {
+            if self.mesh.is_solid(c) {
+                continue;
+            }
+            s += sc.source[c];
+            q += self.volume_source[c] * sc.volume_value.unwrap_or(phi[c]);
+        }
+        (s * v, q * v)
     }
 
     /// One step of a scalar by the two-stage strong-stability-preserving
@@ -1197,6 +1315,14 @@ impl Gas {
         }
         self.fill_cell_ghosts(&mut phi1, Some(&sc.inlet));
         let r1 = self.scalar_rate(&phi1, sc, eps_next);
+        // The budget of the step: the mean of the two stages' rates.
+        let b =
+            self.boundary_inflow(&phi, sc, eps_next) + self.boundary_inflow(&phi1, sc, eps_next);
+        let (s0, q0) = self.source_rates(&phi, sc);
+        let (s1, q1v) = self.source_rates(&phi1, sc);
+        sc.budget.boundary += 0.5 * dt * b;
+        sc.budget.source += 0.5 * dt * (s0 + s1);
+        sc.budget.volume += 0.5 * dt * (q0 + q1v);
         for (k, &c) in self.compact.iter().enumerate() {
             if self.mesh.is_solid(c) {
                 continue;

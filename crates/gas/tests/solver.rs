@@ -399,3 +399,53 @@ proptest! {
         prop_assert!(d < 1e-9 * scale, "{} of {}", d, scale);
     }
 }
+
+/// The scalar budget closes to round-off: the content `sum eps phi V`
+/// changes by exactly what came through the sides, the sources and the
+/// jets, on a column with a blocked block, a jet carrying its own value,
+/// a changing eps, diffusion and an inlet value (every face kind). This
+/// is the conservation law the heat and vapour balances of a granulator
+/// stand on.
+#[test]
+fn scalar_budget_closes_to_round_off() {
+    let (mut mesh, bc) = column([6, 6, 18]);
+    mesh.block(|x| x.z > 0.08 && x.z < 0.1 && x.x < 0.03);
+    let mut gas = Gas::new(mesh, bc, cfg(1e-4)).unwrap();
+    gas.add_jet(
+        &Vector3::new(0.045, 0.03, 0.05),
+        0.01,
+        2e-4,
+        Vector3::new(0.0, 0.0, 5.0),
+    )
+    .unwrap();
+    let k = gas.add_scalar("Y", 0.01, 3e-5, 0.005);
+    gas.scalars[k].volume_value = Some(0.02);
+    let cells = gas.cells().to_vec();
+    for (n, &c) in cells.iter().enumerate() {
+        gas.scalars[k].source[c] = 1e-3 * ((n % 7) as f64 - 2.0);
+    }
+    let mut e = gas.eps().to_vec();
+    for (n, &c) in cells.iter().enumerate() {
+        e[c] = 0.6 + 0.3 * ((n * 37 % 11) as f64 / 11.0);
+    }
+    gas.set_eps(&e).unwrap();
+    let c0 = gas.scalar_content(k);
+    for step in 0..40 {
+        for (n, &c) in cells.iter().enumerate() {
+            e[c] = (e[c] + 0.002 * (((n + step) % 5) as f64 - 2.0)).clamp(0.4, 1.0);
+        }
+        gas.set_eps_next(&e).unwrap();
+        gas.step().unwrap();
+    }
+    let b = gas.scalars[k].budget;
+    let change = gas.scalar_content(k) - c0;
+    let flows = b.boundary + b.source + b.volume;
+    // Each term is ~1e-6 phi m3; sums of ~650 cells over 40 steps in f64
+    // round at ~1e-13 of the largest term.
+    let scale = b.boundary.abs() + b.source.abs() + b.volume.abs();
+    assert!(b.boundary.abs() > 0.0 && b.volume > 0.0, "{b:?}");
+    assert!(
+        (change - flows).abs() < 1e-11 * scale,
+        "{change} vs {flows} ({b:?})"
+    );
+}

@@ -1,0 +1,195 @@
+//! Heat and mass transfer in the assembled granulator: the water and
+//! energy balances of a sprayed, drying bed to round-off, restart bit
+//! identity of the films and the gas temperature and humidity, the
+//! physics' direction (films evaporate, the gas cools and humidifies, the
+//! particles approach the wet-bulb), and the refusals of bad heat input.
+
+use granflow::checkpoint;
+use granflow::{Scene, SceneError, Simulation};
+
+const TINY: &str = include_str!("data/tiny_wurster_hmt.toml");
+
+fn tiny() -> Scene {
+    Scene::load(TINY, "tests/data/tiny_wurster_hmt.toml").expect("the tiny heat scene is valid")
+}
+
+fn started(scene: Scene) -> Simulation {
+    let mut s = Simulation::new(scene).expect("builds");
+    s.settle(|_, _| {}).expect("settles");
+    s.start_gas().expect("gas starts");
+    s
+}
+
+fn run(s: &mut Simulation, intervals: usize) {
+    for _ in 0..intervals {
+        s.step().expect("steps");
+    }
+}
+
+#[test]
+fn water_and_energy_balances_close_to_round_off() {
+    let mut s = started(tiny());
+    let (mut worst_w, mut worst_e) = (0.0f64, 0.0f64);
+    for _ in 0..60 {
+        s.step().expect("steps");
+        let (h, g) = (s.heat.as_ref().unwrap(), s.gas().unwrap());
+        worst_w = worst_w.max(h.water_balance(g, s.suspension_totals()).residual.abs());
+        worst_e = worst_e.max(h.energy_balance(g).residual.abs());
+    }
+    let h = s.heat.as_ref().unwrap();
+    let g = s.gas().unwrap();
+    let w = h.water_balance(g, s.suspension_totals());
+    let e = h.energy_balance(g);
+    // The worst residual of any step against the run's throughput (early
+    // steps have tiny terms next to the contents' rounding).
+    let (worst_w, worst_e) = (worst_w / w.inflow, worst_e / e.inflow);
+    // Water: the contents are sums over ~1e3 cells and 300 films, the
+    // totals sums of 60 steps; f64 rounds at ~1e-16 of the contents, which
+    // are ~10 times the throughput here: 1e-10 of it is the issue's
+    // target and leaves a factor 1e4 to the rounding.
+    assert!(worst_w < 1e-10, "water balance off by {worst_w:e} ({w:?})");
+    // Energy: the same bookkeeping of J (the gas enthalpy c_h theta + h0 Y
+    // of the model): 1e-10 relative as well (the issue asks 0.1 %).
+    assert!(worst_e < 1e-10, "energy balance off by {worst_e:e} ({e:?})");
+    // With an exchange every gas step nothing is pending after a step:
+    // the gas received what the films gave (the sources' cell weights sum
+    // to one), to round-off of the cell sums.
+    let t = &h.totals;
+    assert!(
+        (t.evaporated - t.vapour[1]).abs() < 1e-12 * t.evaporated,
+        "vapour given {} received {}",
+        t.evaporated,
+        t.vapour[1]
+    );
+    let released = t.sensible[1] + h.h0 * t.vapour[1];
+    assert!(
+        (t.to_gas - released).abs() < 1e-10 * t.to_gas.abs().max(e.inflow),
+        "enthalpy given {} received {released}",
+        t.to_gas
+    );
+    assert!(h.totals.water_to_films > 0.0, "the spray wetted no film");
+    assert!(h.totals.evaporated > 0.0, "no film evaporated");
+    assert!(w.inflow > 0.0 && w.accumulation.abs() > 0.0);
+}
+
+#[test]
+fn films_dry_the_gas_humidifies_and_cools() {
+    let mut s = started(tiny());
+    let y_in = s.scene.heat.humidity;
+    let t_in = s.scene.gas.temperature;
+    run(&mut s, 60);
+    let h = s.heat.as_ref().unwrap();
+    let g = s.gas().unwrap();
+    let (kt, ky) = h.indices().unwrap();
+    let cells = g.cells();
+    let y_max = cells
+        .iter()
+        .map(|&c| g.scalars[ky].values[c])
+        .fold(0.0, f64::max);
+    let t_min = cells
+        .iter()
+        .map(|&c| g.scalars[kt].values[c] + 273.15)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        y_max > y_in * (1.0 + 1e-6),
+        "no vapour in the gas: {y_max} vs inlet {y_in}"
+    );
+    assert!(
+        t_min < t_in - 1e-3,
+        "the gas did not cool: {t_min} vs inlet {t_in}"
+    );
+    // The particles started at 40 C in 75 C air: they warm, and none goes
+    // above the air or below the suspension's 20 C.
+    let tp = h.mean_temperature();
+    assert!(tp > 313.15 && tp < t_in, "mean particle temperature {tp}");
+    for p in &h.particles {
+        assert!(
+            p.temperature <= t_in + 1e-9 && p.temperature >= 293.15 - 1e-9,
+            "{p:?}"
+        );
+        assert!(p.film_mass >= 0.0);
+    }
+}
+
+#[test]
+fn restart_keeps_films_and_gas_fields_bit_for_bit() {
+    let scene = tiny();
+    let mut a = started(scene.clone());
+    run(&mut a, 30);
+    let mid = checkpoint::to_bytes(&a);
+    run(&mut a, 20);
+    let mut b = checkpoint::from_bytes(&mid, scene, "middle").expect("restores");
+    run(&mut b, 20);
+    let (ha, hb) = (a.heat.as_ref().unwrap(), b.heat.as_ref().unwrap());
+    let bits = |h: &granflow::heat::Heat| {
+        h.particles
+            .iter()
+            .flat_map(|p| [p.temperature, p.film_mass, p.film_temperature, p.dry_mass])
+            .map(f64::to_bits)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits(ha), bits(hb), "films differ after the restart");
+    let (ga, gb) = (a.gas().unwrap(), b.gas().unwrap());
+    for k in 0..ga.scalars.len() {
+        let f = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            f(&ga.scalars[k].values),
+            f(&gb.scalars[k].values),
+            "scalar {k} differs"
+        );
+    }
+    assert_eq!(
+        ha.totals.evaporated.to_bits(),
+        hb.totals.evaporated.to_bits()
+    );
+}
+
+fn err(text: &str) -> SceneError {
+    Scene::load(text, "test").expect_err("refused")
+}
+
+#[test]
+fn bad_heat_input_names_the_key() {
+    let cases = [
+        ("humidity = 0.005", "humidity = 0.5", "heat.humidity"),
+        (
+            "film_thickness = 1.0e-4",
+            "film_thickness = 0.0",
+            "heat.film_thickness",
+        ),
+        (
+            "film_thickness = 1.0e-4",
+            "film_thickness = 2.0e-3",
+            "heat.film_thickness",
+        ),
+        (
+            "solids_fraction = 0.1",
+            "solids_fraction = -0.1",
+            "heat.solids_fraction",
+        ),
+        (
+            "suspension_temperature = 293.15",
+            "suspension_temperature = 263.15",
+            "heat.suspension_temperature",
+        ),
+        (
+            "moisture_times = [0.005, 0.01, 0.02]",
+            "moisture_times = [-1.0]",
+            "heat.moisture_times",
+        ),
+    ];
+    for (from, to, key) in cases {
+        assert!(TINY.contains(from), "{from}");
+        let e = err(&TINY.replace(from, to));
+        assert!(e.to_string().contains(key), "{to}: {e}");
+    }
+    // Air below 0 C: the films would freeze.
+    let cold = TINY.replace(
+        "cell_size = [0.006",
+        "temperature = 263.15\ncell_size = [0.006",
+    );
+    assert!(err(&cold).to_string().contains("gas.temperature"));
+    // A negative spray rate.
+    let e = err(&TINY.replace("suspension_rate = 2.0e-5", "suspension_rate = -1.0e-5"));
+    assert!(e.to_string().contains("spray.suspension_rate"), "{e}");
+}
