@@ -11,6 +11,11 @@
 //! - `restart-bit-identical`: a run of `2T` and a run of `T`, a checkpoint,
 //!   a restart from it and `T` more end with the same particles and gas
 //!   fields, bit for bit.
+//! - `hmt-water-balance` and `hmt-energy-balance`: the tiny Wurster with
+//!   heat and mass transfer, sprayed and drying: water sprayed = films +
+//!   vapour in the gas + vapour out + overspray and refused, and enthalpy
+//!   in = out + held, every gas step, to round-off (the worst step over the
+//!   run's throughput).
 
 use std::time::Instant;
 
@@ -22,6 +27,7 @@ use crate::scene::Scene;
 use crate::simulation::Simulation;
 
 const TINY: &str = include_str!("../tests/data/tiny_wurster.toml");
+const TINY_HMT: &str = include_str!("../tests/data/tiny_wurster_hmt.toml");
 const WURSTER: &str = include_str!("../scenes/wurster.toml");
 const TOP_SPRAY: &str = include_str!("../scenes/top_spray.toml");
 const WURSTER_QUICK: &str = include_str!("../scenes/wurster_quick.toml");
@@ -42,7 +48,91 @@ pub fn cases() -> Vec<Case> {
             run: restart,
             sweep: None,
         },
+        Case {
+            name: "hmt-water-balance",
+            description: "sprayed water = films + vapour in the gas + vapour out + overspray, every gas step, to round-off (tiny Wurster with heat)",
+            run: hmt_water,
+            sweep: None,
+        },
+        Case {
+            name: "hmt-energy-balance",
+            description: "enthalpy in (plate, nozzle, suspension) = out + held in gas, particles and films, every gas step, to round-off (tiny Wurster with heat)",
+            run: hmt_energy,
+            sweep: None,
+        },
     ]
+}
+
+/// The tiny heat run: (worst water residual / water in, worst energy
+/// residual / enthalpy in, water in (kg), evaporated (kg), gas steps).
+fn hmt_run(steps: usize) -> Result<(f64, f64, f64, f64, usize), String> {
+    let scene = Scene::load(TINY_HMT, "tiny-hmt").map_err(|e| e.to_string())?;
+    let mut s = settled(scene)?;
+    let (mut w, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..steps {
+        s.step().map_err(|e| e.to_string())?;
+        let (h, g) = (s.heat.as_ref().ok_or("no heat")?, s.gas().ok_or("no gas")?);
+        w = w.max(h.water_balance(g, s.suspension_totals()).residual.abs());
+        e = e.max(h.energy_balance(g).residual.abs());
+    }
+    let (h, g) = (s.heat.as_ref().ok_or("no heat")?, s.gas().ok_or("no gas")?);
+    let wb = h.water_balance(g, s.suspension_totals());
+    let eb = h.energy_balance(g);
+    Ok((
+        w / wb.inflow,
+        e / eb.inflow,
+        wb.inflow,
+        h.totals.evaporated,
+        steps,
+    ))
+}
+
+fn hmt_water(_: &Options) -> Vec<Quantity> {
+    const CASE: &str = "hmt-water-balance";
+    let t = Instant::now();
+    match hmt_run(60) {
+        // Contents are sums over ~1e3 cells and 300 films, about ten times
+        // the run's throughput; f64 rounds them at ~1e-16: 1e-10 (the
+        // issue's target) leaves a factor 1e4.
+        Ok((w, _, inflow, evap, n)) => vec![
+            Quantity::absolute(
+                CASE,
+                "worst |in - out - held| / in over the gas steps",
+                0.0,
+                w,
+                1e-10,
+                t.elapsed().as_secs_f64(),
+            )
+            .param("gas_steps", n)
+            .param("water_in_kg", inflow)
+            .param("evaporated_kg", evap),
+        ],
+        Err(e) => failed(CASE, "tiny heat run", e),
+    }
+}
+
+fn hmt_energy(_: &Options) -> Vec<Quantity> {
+    const CASE: &str = "hmt-energy-balance";
+    let t = Instant::now();
+    match hmt_run(60) {
+        // The same bookkeeping in J of the model's gas enthalpy
+        // (c_h theta + h_fg(0 C) Y, see granflow::heat): closes to
+        // round-off; the 0.1 % is the target for the real moist-air
+        // enthalpy, which the constant humid heat meets exactly at
+        // adiabatic saturation (adiabatic-saturation case).
+        Ok((_, e, _, _, n)) => vec![
+            Quantity::absolute(
+                CASE,
+                "worst |in - out - held| / in over the gas steps",
+                0.0,
+                e,
+                1e-10,
+                t.elapsed().as_secs_f64(),
+            )
+            .param("gas_steps", n),
+        ],
+        Err(e) => failed(CASE, "tiny heat run", e),
+    }
 }
 
 fn settled(scene: Scene) -> Result<Simulation, String> {

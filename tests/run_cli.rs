@@ -171,6 +171,38 @@ fn quick_scenes_run_end_to_end() {
     }
 }
 
+/// The quick heat and mass transfer scene in its pipeline form: both
+/// balances in the summary to round-off, and its heat files written.
+#[test]
+fn quick_heat_scene_runs_with_its_balances() {
+    let scene = "scenes/top_spray_hmt_quick.toml";
+    let dir = temp("hmt-quick");
+    let o = granflow(&[
+        "run",
+        scene,
+        "--quick",
+        "--out",
+        dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{scene}: {}", text(&o));
+    let s = summary(&dir);
+    let h = &s["heat"];
+    // Round-off of the contents' sums (see tests/heat.rs): 1e-10.
+    assert!(h["max_water_residual"].as_f64().unwrap() < 1e-10, "{h}");
+    assert!(h["max_energy_residual"].as_f64().unwrap() < 1e-10, "{h}");
+    assert!(h["exchanges"].as_u64().unwrap() > 0, "{h}");
+    for f in [
+        "heat_series.csv",
+        "moisture.csv",
+        "humidity_height_time.csv",
+    ] {
+        let t = std::fs::read_to_string(dir.join(f)).expect(f);
+        assert!(t.lines().count() > 1 || f == "moisture.csv", "{f} is empty");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// ParaView's own reader opens the files: array names and counts. Skipped
 /// (with the reason printed) where pvpython is not installed (Debian's
 /// `paraview` package has it).

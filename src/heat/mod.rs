@@ -93,14 +93,20 @@ pub struct Balance {
     pub accumulation: f64,
     /// `inflow - outflow - accumulation`.
     pub residual: f64,
-    /// The residual over the largest term.
+    /// The residual over the largest of the flows and the content held
+    /// (the contents' sums set the rounding: early in a run the flows are
+    /// tiny next to them).
     pub relative: f64,
 }
 
 impl Balance {
-    fn new(inflow: f64, outflow: f64, accumulation: f64) -> Self {
+    fn new(inflow: f64, outflow: f64, accumulation: f64, content: f64) -> Self {
         let residual = inflow - outflow - accumulation;
-        let scale = inflow.abs().max(outflow.abs()).max(accumulation.abs());
+        let scale = inflow
+            .abs()
+            .max(outflow.abs())
+            .max(accumulation.abs())
+            .max(content.abs());
         Self {
             inflow,
             outflow,
@@ -484,7 +490,8 @@ impl Heat {
             // Evaporated, not yet released to the gas (an exchange of
             // several gas steps).
             + (t.evaporated - t.vapour[1]);
-        Balance::new(inflow, outflow, accumulation)
+        let content = self.film_water() + self.gas_vapour(gas);
+        Balance::new(inflow, outflow, accumulation, content)
     }
 
     /// The energy balance since the gas started (J): in, the deposited
@@ -500,7 +507,8 @@ impl Heat {
         let accumulation = (self.particle_enthalpy() - t.particles_0)
             + (self.gas_enthalpy(gas) - t.gas_0)
             + (t.to_gas - released);
-        Balance::new(inflow, outflow, accumulation)
+        let content = self.particle_enthalpy().abs() + self.gas_enthalpy(gas).abs();
+        Balance::new(inflow, outflow, accumulation, content)
     }
 
     /// Record a row of the time series and the layer means at `time`, and

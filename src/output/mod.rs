@@ -369,19 +369,17 @@ impl Output {
         self.write("humidity_height_time.csv", layers_csv(r, &z).as_bytes())?;
         let water = h.water_balance(g, sim.suspension_totals());
         let energy = h.energy_balance(g);
-        let max_abs = |f: fn(&crate::heat::HeatRow) -> f64| {
-            r.rows
-                .iter()
-                .map(|x| f(x).abs())
-                .fold(water.relative.abs().max(0.0), f64::max)
+        // The worst row of the run, and the end.
+        let worst = |f: fn(&crate::heat::HeatRow) -> f64, end: f64| {
+            r.rows.iter().map(|x| f(x).abs()).fold(end.abs(), f64::max)
         };
         summary.insert(
             "heat".into(),
             json!({
                 "water_balance": {"in_kg": water.inflow, "out_kg": water.outflow, "held_kg": water.accumulation, "residual_kg": water.residual, "relative": water.relative},
                 "energy_balance": {"in_j": energy.inflow, "out_j": energy.outflow, "held_j": energy.accumulation, "residual_j": energy.residual, "relative": energy.relative},
-                "max_water_residual": max_abs(|x| x.water_residual),
-                "max_energy_residual": r.rows.iter().map(|x| x.energy_residual.abs()).fold(energy.relative.abs(), f64::max),
+                "max_water_residual": worst(|x| x.water_residual, water.relative),
+                "max_energy_residual": worst(|x| x.energy_residual, energy.relative),
                 "evaporated_kg": h.totals.evaporated,
                 "water_to_films_kg": h.totals.water_to_films,
                 "refused_kg": h.totals.refused,

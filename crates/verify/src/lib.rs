@@ -14,6 +14,7 @@ mod gas;
 pub use dem::{DropOutcome, three_body_drop};
 pub use gas::{CavityResult, run_cavity};
 mod drag;
+mod heat;
 mod hertz;
 mod psychro;
 mod spray;
@@ -172,6 +173,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(dem::cases());
     v.extend(gas::cases());
     v.extend(coupling::cases());
+    v.extend(heat::cases());
     v
 }
 
