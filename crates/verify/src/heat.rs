@@ -278,7 +278,7 @@ fn schumann(o: &Options) -> Vec<Quantity> {
     // The J function itself: its symmetry identity J(y,z) + J(z,y) =
     // 1 + exp(-y-z) I0(2 sqrt(yz)) (Schumann 1929), to the quadrature's
     // 1e-10.
-    let (y, z) = (7.3, 4.1);
+    let (y, z): (f64, f64) = (7.3, 4.1);
     let ident = 1.0 + (-(y + z) + 2.0 * (y * z).sqrt()).exp() * i0_scaled(2.0 * (y * z).sqrt());
     v.push(Quantity::new(
         "packed-bed-heating",
