@@ -25,6 +25,8 @@ target/release/examples/fluidization_plot "$gen/fluidization.png" < "$tmp/verify
 "$bin" verify poiseuille scalar-advection-diffusion --sweep --json > "$tmp/gas.jsonl"
 "$bin" report "$tmp/gas.jsonl" --output "$gen/gas_sweep.md"
 target/release/examples/gas_sweep_plot "$gen/gas_sweep.png" < "$tmp/gas.jsonl"
+"$bin" verify packed-bed-heating --sweep --json > "$tmp/heat.jsonl"
+"$bin" report "$tmp/heat.jsonl" --output "$gen/heat_sweep.md"
 target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"
 target/release/examples/psychro_worked_numbers > "$tmp/psychro.md"
@@ -34,7 +36,7 @@ mv "$tmp/drag.md" "$gen/drag_numbers.md"
 target/release/examples/drag_plot "$gen/drag_beta.png"
 target/release/examples/spray_worked_numbers > "$tmp/spray.md"
 mv "$tmp/spray.md" "$gen/spray_numbers.md"
-for scene in wurster top_spray wurster_quick top_spray_quick; do
+for scene in wurster top_spray wurster_quick top_spray_quick top_spray_hmt; do
   { echo '```text'; "$bin" check "scenes/$scene.toml" --no-probe; echo '```'; } > "$tmp/check.md"
   mv "$tmp/check.md" "$gen/check_$scene.md"
 done

@@ -171,6 +171,24 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         app.nozzle.thrust,
         app.nozzle.momentum_cells.len()
     );
+    if scene.heat.enabled {
+        let hs = &scene.heat;
+        let tau = scene.gas_relaxation_time();
+        let _ = writeln!(
+            o,
+            "heat: inlet air {:.2} K, Y {:.4} kg/kg; film {:.1e} m, suspension {:.2e} kg/s at {:.2} K ({:.0} % solids); {:?}; exchange every {} gas step(s) = {:.2e} s, {:.2} of the gas's relaxation time in a packed bed ({tau:.3e} s; above 1 is refused)",
+            scene.gas.temperature,
+            hs.humidity,
+            hs.film_thickness,
+            scene.spray.suspension_rate,
+            hs.suspension_temperature,
+            100.0 * hs.solids_fraction,
+            hs.correlation,
+            hs.exchange_every,
+            hs.exchange_every as f64 * scene.scene.gas_dt,
+            hs.exchange_every as f64 * scene.scene.gas_dt / tau
+        );
+    }
     let mesh = &app.mesh;
     let n = mesh.n();
     let h = mesh.h();

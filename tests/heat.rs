@@ -189,6 +189,17 @@ fn bad_heat_input_names_the_key() {
         "temperature = 263.15\ncell_size = [0.006",
     );
     assert!(err(&cold).to_string().contains("gas.temperature"));
+    // An exchange interval above the gas's relaxation time (the explicit
+    // exchange would overshoot: packed-bed-heating's sweep).
+    let slow = TINY.replace(
+        "film_thickness = 1.0e-4",
+        "film_thickness = 1.0e-4\nexchange_every = 20",
+    );
+    let e = err(&slow);
+    assert!(
+        e.to_string().contains("heat.exchange_every") && e.to_string().contains("relaxation"),
+        "{e}"
+    );
     // A negative spray rate.
     let e = err(&TINY.replace("suspension_rate = 2.0e-5", "suspension_rate = -1.0e-5"));
     assert!(e.to_string().contains("spray.suspension_rate"), "{e}");

@@ -580,6 +580,23 @@ impl Scene {
                 "expected 1 to 1000 gas steps",
             ));
         }
+        // The exchange is explicit for the gas: an interval above the gas's
+        // thermal relaxation time in a packed bed, eps rho_g c_g / (h a),
+        // overshoots (packed-bed-heating's sweep: 1.9 of it diverges). The
+        // estimate: eps 0.4, h of the scene's correlation at the fastest
+        // plate zone's interstitial speed.
+        let tau = self.gas_relaxation_time();
+        let interval = h.exchange_every as f64 * self.scene.gas_dt;
+        if tau.is_finite() && interval > tau {
+            return Err(SceneError::value(
+                "heat.exchange_every",
+                h.exchange_every,
+                format!(
+                    "{interval:.3e} s of exchange interval is above the gas's thermal relaxation time in a packed bed ({tau:.3e} s): the explicit exchange would overshoot; at most {} gas steps",
+                    (tau / self.scene.gas_dt).floor().max(1.0)
+                ),
+            ));
+        }
         if h.moisture_bins == 0 || h.moisture_bins > 10_000 {
             return Err(SceneError::value(
                 "heat.moisture_bins",
@@ -599,6 +616,49 @@ impl Scene {
             ));
         }
         Ok(())
+    }
+
+    /// The gas's thermal relaxation time in a packed bed of the scene's
+    /// smallest particles, `eps rho_g c_g / (h a)` with eps = 0.4,
+    /// `a = 6 (1 - eps) / d`, and `h` of `heat.correlation` at the fastest
+    /// plate zone's interstitial speed (s); infinite where it cannot be
+    /// estimated.
+    pub fn gas_relaxation_time(&self) -> f64 {
+        use granflow_psychro::{GasProperties, TransferCoefficients, properties};
+        let (t, y, p) = (self.gas.temperature, self.heat.humidity, self.gas.pressure);
+        let d = self
+            .sizes()
+            .iter()
+            .map(|s| s[0])
+            .fold(f64::INFINITY, f64::min);
+        let u = self
+            .apparatus
+            .distributor
+            .zone
+            .iter()
+            .map(|z| z.velocity)
+            .fold(0.0, f64::max);
+        let eps = 0.4;
+        let rho = granflow_psychro::Psychrometrics::new(p).and_then(|a| a.density(t, y));
+        let est = (|| -> Result<f64, granflow_psychro::PsychroError> {
+            let gas = GasProperties {
+                density: rho.clone()?,
+                viscosity: properties::moist_air_viscosity(t, y)?,
+                conductivity: properties::moist_air_conductivity(t, y)?,
+                heat_capacity: properties::moist_air_cp(t, y)?,
+                diffusivity: properties::vapour_diffusivity(t, p)?,
+            };
+            let c = TransferCoefficients::new(
+                self.heat.correlation.correlation(),
+                &gas,
+                d,
+                u / eps,
+                eps,
+            )?;
+            let a = 6.0 * (1.0 - eps) / d;
+            Ok(eps * gas.density * gas.heat_capacity / (c.alpha * a))
+        })();
+        est.unwrap_or(f64::INFINITY)
     }
 
     fn validate_rest(&self) -> Result<(), SceneError> {

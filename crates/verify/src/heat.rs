@@ -173,7 +173,7 @@ fn bed(n: usize, length: f64, superficial: f64, dt_max: f64, scalars: &[(f64, f6
 /// Schumann's bed: `n` cells, exchange every `every` gas steps; returns
 /// (max outlet gas error, max solid error at the end, gas steps, y_L,
 /// z_end).
-fn run_schumann(n: usize, every: usize) -> (f64, f64, u64, f64, f64) {
+fn run_schumann(n: usize, every: usize) -> Result<(f64, f64, u64, f64, f64), String> {
     let (length, superficial, alpha) = (0.05, 0.5, 100.0);
     // Solid heat capacity lowered (a free parameter of the solution, which
     // holds for any ratio of the heat capacities: the retarded time takes
@@ -213,12 +213,13 @@ fn run_schumann(n: usize, every: usize) -> (f64, f64, u64, f64, f64) {
                     beta_mass: 0.0,
                     curve: Psychrometrics::new(101_325.0).expect("air").curve(),
                 };
-                let src = film::dry(&mut b.particles[k], &fp, &s, dte).expect("dry step");
+                let src = film::dry(&mut b.particles[k], &fp, &s, dte)
+                    .map_err(|e| format!("unstable at exchange step {step}: {e}"))?;
                 b.gas.scalars[0].source[c] =
                     src.sensible_heat * b.count / (b.rho * cg * v_cell * dte);
             }
         }
-        b.gas.step().expect("stable column");
+        b.gas.step().map_err(|e| e.to_string())?;
         // The outlet gas against J at the top cell's centre.
         let t = (step + 1) as f64 * dt;
         let x = b.gas.mesh().centre(b.gas.mesh().coords(top)).z;
@@ -242,12 +243,41 @@ fn run_schumann(n: usize, every: usize) -> (f64, f64, u64, f64, f64) {
         let got = (b.particles[k].temperature - T_REF - t0) / (t1 - t0);
         worst_solid = worst_solid.max((got - exact).abs());
     }
-    (worst_gas, worst_solid, b.gas.steps(), y_l, z_rate * t)
+    Ok((worst_gas, worst_solid, b.gas.steps(), y_l, z_rate * t))
+}
+
+/// The gas's thermal relaxation time in the bed, `eps rho_g c_g / (h a)`
+/// (s): an exchange interval above about twice it overshoots (the gas
+/// takes the interval's heat explicitly).
+fn gas_relaxation() -> f64 {
+    let a = 6.0 * (1.0 - EPS) / D;
+    EPS * GasConfig::air_75c(1e-4).density * 1009.0 / (100.0 * a)
 }
 
 fn schumann_quantities(n: usize, every: usize, tol: f64) -> Vec<Quantity> {
     const C: &str = "packed-bed-heating";
-    let ((g, s, steps, y_l, z_end), wall) = timed(|| run_schumann(n, every));
+    let (r, wall) = timed(|| run_schumann(n, every));
+    let (g, s, steps, y_l, z_end) = match r {
+        Ok(x) => x,
+        Err(e) => {
+            return vec![
+                Quantity::absolute(
+                    C,
+                    format!("outlet gas temperature/n{n}/every{every}: {e}"),
+                    0.0,
+                    f64::NAN,
+                    tol,
+                    wall,
+                )
+                .param("cells", n)
+                .param("exchange_every", every)
+                .param(
+                    "interval_over_gas_relaxation",
+                    every as f64 * 0.4 * 0.05 / n as f64 / 1.25 / gas_relaxation(),
+                ),
+            ];
+        }
+    };
     vec![
         Quantity::absolute(
             C,
@@ -261,7 +291,11 @@ fn schumann_quantities(n: usize, every: usize, tol: f64) -> Vec<Quantity> {
         .param("exchange_every", every)
         .param("gas_steps", steps)
         .param("y_bed", y_l)
-        .param("z_end", z_end),
+        .param("z_end", z_end)
+        .param(
+            "interval_over_gas_relaxation",
+            every as f64 * 0.4 * 0.05 / n as f64 / 1.25 / gas_relaxation(),
+        ),
         Quantity::absolute(
             C,
             format!("solid temperature profile at the end, max error/n{n}/every{every}"),
@@ -298,11 +332,17 @@ fn schumann(o: &Options) -> Vec<Quantity> {
 
 fn schumann_sweep(_: &Options) -> Vec<Quantity> {
     let mut v = Vec::new();
-    for n in [25, 50, 100, 200] {
+    for n in [25, 50, 100] {
         v.extend(schumann_quantities(n, 1, 1.0));
     }
-    for every in [2, 5, 10, 25] {
-        v.extend(schumann_quantities(100, every, 1.0));
+    // The exchange interval against the gas's relaxation time (3.4 ms
+    // here; the gas step is 0.32 ms at 50 cells): at 10 steps (0.94 of
+    // it) the error triples; at 20 (1.9 of it) the explicit exchange
+    // overshoots and the run fails (measured: the gas at -30 C after 100
+    // steps), which is why scenes refuse an interval above the relaxation
+    // time (`heat.exchange_every`).
+    for every in [2, 5, 10] {
+        v.extend(schumann_quantities(50, every, 1.0));
     }
     v
 }
