@@ -233,6 +233,7 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
         if sim.time >= next_ckpt - half {
             checkpoint::write(&sim, &ckpt_path)?;
             out.write_series()?;
+            out.write_heat_tables(&sim)?;
             next_ckpt += ckpt_every;
         }
         let pos = (sim.time / interval_s).round() as u64;

@@ -339,12 +339,10 @@ impl Output {
 impl Output {
     /// The heat run's files: `heat_series.csv`, `moisture.csv`,
     /// `humidity_height_time.csv` and their plots; its summary entries.
-    fn finish_heat(
-        &self,
-        sim: &Simulation,
-        summary: &mut Map<String, Value>,
-    ) -> Result<(), SceneError> {
-        use crate::heat::records::{histogram, layers_csv, moisture_csv};
+    /// The heat run's tables so far: `heat_series.csv`, `moisture.csv`,
+    /// `humidity_height_time.csv` (at each checkpoint and the end).
+    pub fn write_heat_tables(&self, sim: &Simulation) -> Result<(), SceneError> {
+        use crate::heat::records::{layers_csv, moisture_csv};
         let (Some(h), Some(g)) = (&sim.heat, sim.gas()) else {
             return Ok(());
         };
@@ -356,17 +354,31 @@ impl Output {
             s.push('\n');
         }
         self.write("heat_series.csv", s.as_bytes())?;
-        let full = h
-            .particles
-            .first()
-            .map_or(0.0, |p| p.full_cover_mass(&h.film) / p.dry_mass);
         let bins = sim.scene.heat.moisture_bins;
-        self.write("moisture.csv", moisture_csv(r, bins, full).as_bytes())?;
-        let m = g.mesh();
-        let z: Vec<f64> = (0..m.n()[2] as isize)
-            .map(|k| m.centre([0, 0, k]).z)
-            .collect();
-        self.write("humidity_height_time.csv", layers_csv(r, &z).as_bytes())?;
+        self.write(
+            "moisture.csv",
+            moisture_csv(r, bins, full_cover_moisture(h)).as_bytes(),
+        )?;
+        self.write(
+            "humidity_height_time.csv",
+            layers_csv(r, &layer_heights(g)).as_bytes(),
+        )
+    }
+
+    fn finish_heat(
+        &self,
+        sim: &Simulation,
+        summary: &mut Map<String, Value>,
+    ) -> Result<(), SceneError> {
+        use crate::heat::records::histogram;
+        let (Some(h), Some(g)) = (&sim.heat, sim.gas()) else {
+            return Ok(());
+        };
+        self.write_heat_tables(sim)?;
+        let r = &h.records;
+        let full = full_cover_moisture(h);
+        let bins = sim.scene.heat.moisture_bins;
+        let z = layer_heights(g);
         let water = h.water_balance(g, sim.suspension_totals());
         let energy = h.energy_balance(g);
         // The worst row of the run, and the end.
@@ -450,6 +462,21 @@ impl Output {
         }
         Ok(())
     }
+}
+
+/// The moisture content of a film covering the first particle whole.
+fn full_cover_moisture(h: &crate::heat::Heat) -> f64 {
+    h.particles
+        .first()
+        .map_or(0.0, |p| p.full_cover_mass(&h.film) / p.dry_mass)
+}
+
+/// Heights of the cell layers' centres (m).
+fn layer_heights(g: &granflow_gas::Gas) -> Vec<f64> {
+    let m = g.mesh();
+    (0..m.n()[2] as isize)
+        .map(|k| m.centre([0, 0, k]).z)
+        .collect()
 }
 
 fn mean_of(v: &[f64]) -> f64 {
