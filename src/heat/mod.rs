@@ -19,6 +19,7 @@
 //! - Exchange, every `heat.exchange_every` gas steps: the gas temperature
 //!   and humidity at each particle (its cells, with the weights of its
 //!   eps and drag), the transfer coefficients from the interstitial slip
+//!   and the gas properties at that temperature and humidity
 //!   (Ranz-Marshall by default), one film step (Eq. 8-11, implicit and
 //!   conservative); the sensible heat and the vapour (with its enthalpy)
 //!   go back to the same cells as sources of the next gas steps.
@@ -146,7 +147,8 @@ pub struct Heat {
     pub last: HeatRates,
     /// What is recorded for the outputs.
     pub records: Records,
-    /// Gas properties of the transfer coefficients (at the inlet state).
+    /// Gas properties at the inlet state (the scalars' diffusivities; the
+    /// transfer coefficients take the local state's).
     pub gas: GasProperties,
     /// Gas density of the balances (kg/m3).
     pub density: f64,
@@ -364,8 +366,10 @@ impl Heat {
                 self.at[id] = (t + T_REF, w.max(0.0), eps, slip);
             }
         }
-        let (corr, props, fp) = (self.correlation, self.gas, self.film);
+        let (corr, fp) = (self.correlation, self.film);
         let (p, curve) = (self.pressure, self.curve);
+        let air =
+            Psychrometrics::with_curve(p, curve).map_err(|e| SceneError::physics("heat", e))?;
         self.out.resize(np, (GasSources::default(), false));
         self.particles
             .par_iter_mut()
@@ -374,6 +378,24 @@ impl Heat {
             .enumerate()
             .try_for_each(|(id, ((wp, &(ta, ya, eps, slip)), out))| {
                 let clamped = !(0.2..=1.0).contains(&eps);
+                // The gas's properties at the particle's own temperature and
+                // humidity (ideal gas; moist-air viscosity, conductivity and
+                // heat capacity; vapour diffusivity).
+                let local = || -> Result<GasProperties, granflow_psychro::PsychroError> {
+                    Ok(GasProperties {
+                        density: air.density(ta, ya)?,
+                        viscosity: properties::moist_air_viscosity(ta, ya)?,
+                        conductivity: properties::moist_air_conductivity(ta, ya)?,
+                        heat_capacity: properties::moist_air_cp(ta, ya)?,
+                        diffusivity: properties::vapour_diffusivity(ta, p)?,
+                    })
+                };
+                let props = local().map_err(|e| {
+                    SceneError::physics(
+                        "gas properties at a particle",
+                        format!("particle {id} in gas at {ta:.2} K, Y {ya:.5}: {e}"),
+                    )
+                })?;
                 let c = TransferCoefficients::new(
                     corr,
                     &props,

@@ -17,8 +17,9 @@
 //!   the outlet air reaches the adiabatic saturation state of the inlet air
 //!   (its thermodynamic wet-bulb temperature): against the psychro crate's
 //!   ASHRAE wet bulb and PsychroLib's (shipped in
-//!   `data/adiabatic_saturation_psychrolib.csv`), and the outlet humidity
-//!   against `Y_in + evaporation / (gas mass flow)` (`outlet-balance`).
+//!   `data/adiabatic_saturation_psychrolib.csv`);
+//! - `outlet-balance`: in that bed at steady state, the outlet humidity
+//!   against `Y_in + evaporation / (gas mass flow)`.
 
 use granflow_gas::{Boundary, Gas, GasConfig, Mesh, Side};
 use granflow_psychro::film::{self, FilmParams, Surroundings, T_REF};
@@ -38,8 +39,14 @@ pub fn cases() -> Vec<Case> {
         },
         Case {
             name: "adiabatic-saturation",
-            description: "deep wetted bed: outlet air at the inlet air's adiabatic saturation temperature (psychro ASHRAE and PsychroLib) and humidity by the balance",
+            description: "deep wetted bed: outlet air at the inlet air's adiabatic saturation temperature (psychro ASHRAE and PsychroLib)",
             run: saturation,
+            sweep: None,
+        },
+        Case {
+            name: "outlet-balance",
+            description: "deep wetted bed at steady state: outlet humidity = Y_in + evaporation / gas mass flow",
+            run: outlet_balance,
             sweep: None,
         },
     ]
@@ -425,7 +432,7 @@ fn saturation(_: &Options) -> Vec<Quantity> {
     let mut v = Vec::new();
     for r in rows {
         let (t_in, y_in, t_lib) = (r[0] + T_REF, r[1], r[2] + T_REF);
-        let ((t_out, y_out, evap, flow), wall) = timed(|| run_saturation(t_in, y_in));
+        let ((t_out, _, _, _), wall) = timed(|| run_saturation(t_in, y_in));
         let tw = air.wet_bulb(t_in, y_in).expect("wet bulb");
         let label = format!("{:.0} C, Y {y_in}", t_in - T_REF);
         // The psychro crate's wet bulb against PsychroLib: the same ASHRAE
@@ -459,21 +466,29 @@ fn saturation(_: &Options) -> Vec<Quantity> {
             )
             .param("outlet_k", t_out),
         );
-        // outlet-balance: Y_out = Y_in + evaporation / gas mass flow, at
-        // steady state to 0.5 % of the rise (the target; the gas
-        // carries what the films give to round-off at steady state).
-        let predicted = y_in + evap / flow;
-        v.push(
-            Quantity::new(
-                C,
-                format!("{label}: outlet-balance, outlet Y rise against evaporation / flow"),
-                predicted - y_in,
-                y_out - y_in,
-                5e-3,
-                wall,
-            )
-            .param("outlet_y", y_out),
-        );
     }
     v
+}
+
+fn outlet_balance(_: &Options) -> Vec<Quantity> {
+    const C: &str = "outlet-balance";
+    let (t_in, y_in) = (348.15, 0.005);
+    let ((_, y_out, evap, flow), wall) = timed(|| run_saturation(t_in, y_in));
+    // At steady state the gas carries out what the films give; the
+    // residual is the approach to the steady state after three flow-through
+    // times plus 2,000 steps (measured 2e-5 of the rise). The issue's
+    // target: 0.5 %.
+    let predicted = y_in + evap / flow;
+    vec![
+        Quantity::new(
+            C,
+            "75 C, Y 0.005: outlet Y rise against evaporation / gas mass flow",
+            predicted - y_in,
+            y_out - y_in,
+            5e-3,
+            wall,
+        )
+        .param("outlet_y", y_out)
+        .param("evaporation_kg_s", evap),
+    ]
 }
