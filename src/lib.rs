@@ -14,7 +14,30 @@
 //! - [`checkpoint`]: restart files, bit-identical continuation;
 //! - [`verify`]: the verification cases (`granflow-verify`'s and the
 //!   scene-level ones of [`scene_cases`]);
-//! - [`report`]: markdown tables (for the book) from `verify --json` output.
+//! - [`report`]: markdown tables (for the book) from `verify --json` output;
+//! - [`heat`]: films, particle temperature and moisture, gas temperature
+//!   and humidity (scenes with `[heat]`).
+//!
+//! # Example
+//! The tiny Wurster coater of the tests (300 of the paper's particles):
+//! poured, settled with the gas off, then five coupled gas steps; the
+//! plate passes its zones' flows, and the gas's volume balance closes.
+//! ```
+//! use granflow::{Scene, Simulation};
+//! let scene = Scene::load(include_str!("../tests/data/tiny_wurster.toml"), "tiny")?;
+//! let mut sim = Simulation::new(scene)?;
+//! sim.settle(|_, _| {})?;
+//! sim.start_gas()?;
+//! for _ in 0..5 {
+//!     sim.step()?;
+//! }
+//! let exact: f64 = sim.apparatus.zones.iter().map(|z| z.velocity * z.area).sum();
+//! assert!((sim.apparatus.plate_flow() - exact).abs() < 1e-12 * exact);
+//! assert!(sim.last.gas.relative_residual().abs() < 1e-6);
+//! # Ok::<(), granflow::SceneError>(())
+//! ```
+
+#![warn(missing_docs)]
 
 pub mod apparatus;
 pub mod check;

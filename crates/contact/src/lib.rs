@@ -28,6 +28,24 @@
 //! (1992) 239; Ai, Chen, Rotter & Ooi, Powder Technol. 206 (2011) 269;
 //! Chung & Ooi, Granular Matter 13 (2011) 643 (the verification suite).
 
+//!
+//! # Example
+//! Two of the paper's particles (3 mm, 1500 kg/m3, G = 1e8 Pa, nu = 0.25)
+//! meeting at 1 m/s and at 11 m/s: the Rayleigh step 1.99e-5 s, Hertz's
+//! contact time 6.96e-5 s and, at 11 m/s, an overlap of 0.161 mm, 5.4 % of
+//! the diameter (`paper-parameters.toml`).
+//! ```
+//! use granflow_contact::*;
+//! let m = Material::from_shear_modulus(1e8, 0.25)?;
+//! let s = Sphere::new(1.5e-3, 1500.0, m)?;
+//! assert!((rayleigh_time_step(&s) - 1.99e-5).abs() < 0.01e-5);
+//! let pair = PairProperties::particle_particle(&s, &s);
+//! assert!((hertz_impact(&pair, 1.0)?.duration - 6.96e-5).abs() < 0.01e-5);
+//! assert!((hertz_impact(&pair, 11.0)?.max_overlap - 1.61e-4).abs() < 0.01e-4);
+//! # Ok::<(), ContactError>(())
+//! ```
+#![warn(missing_docs)]
+
 pub mod damping;
 pub mod error;
 pub mod impact;

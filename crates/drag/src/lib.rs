@@ -26,6 +26,28 @@
 //! [`correlations`]: u_mf from a law and from Wen-Yu, terminal velocity,
 //! Ergun's packed-bed pressure gradient.
 
+//!
+//! # Example
+//! The paper's particle (3 mm, 1500 kg/m3) in air at 75 deg C
+//! (1.0139 kg/m3, 2.065e-5 Pa s): Wen-Yu's minimum fluidization velocity
+//! 1.12 m/s and the single sphere's terminal velocity 11.5 m/s
+//! (`paper-parameters.toml`).
+//! ```
+//! use granflow_drag::correlations::*;
+//! use granflow_drag::SingleSphere;
+//! let s = Suspension {
+//!     diameter: 3e-3,
+//!     particle_density: 1500.0,
+//!     gas_density: 1.0139,
+//!     viscosity: 2.0654e-5,
+//!     gravity: 9.81,
+//! };
+//! assert!((minimum_fluidization_wen_yu(&s)? - 1.12).abs() < 0.01);
+//! assert!((terminal_velocity(SingleSphere::SchillerNaumann, &s)? - 11.5).abs() < 0.05);
+//! # Ok::<(), granflow_drag::DragError>(())
+//! ```
+#![warn(missing_docs)]
+
 pub mod convention;
 pub mod correlations;
 pub mod error;

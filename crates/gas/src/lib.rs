@@ -31,6 +31,42 @@
 // spacings, face arrays); an iterator over one of them would hide that.
 #![allow(clippy::needless_range_loop)]
 
+//!
+//! # Example
+//! A column of the paper's 75 deg C air, 2 cm square (periodic sideways)
+//! and 6 cm tall, fed at the paper particles' minimum fluidization velocity
+//! (1.12 m/s) from below, with a temperature carried in at 75 deg C into
+//! 20 deg C gas: after 20 steps the outlet passes what the inlet brings and
+//! the temperature stays within its bounds.
+//! ```
+//! use granflow_gas::*;
+//! use nalgebra::Vector3;
+//! let mesh = Mesh::new(Vector3::zeros(), Vector3::new(0.02, 0.02, 0.06), [4, 4, 12])?;
+//! let inlet = Side { axis: 2, high: false };
+//! let bc = [
+//!     Boundary::Periodic,
+//!     Boundary::Periodic,
+//!     Boundary::Periodic,
+//!     Boundary::Periodic,
+//!     Boundary::inlet_uniform(&mesh, inlet, 1.12),
+//!     Boundary::Outlet { pressure: 0.0 },
+//! ];
+//! let mut gas = Gas::new(mesh, bc, GasConfig::air_75c(2e-4))?;
+//! let t = gas.add_scalar("temperature", 20.0, 2.9e-5, 75.0);
+//! gas.run(20)?;
+//! let m = gas.mesh();
+//! let top = m.n()[2] as isize;
+//! let out: f64 = (0..4)
+//!     .flat_map(|j| (0..4).map(move |i| (i, j)))
+//!     .map(|(i, j)| gas.u[2][m.idx(i, j, top)] * m.h().x * m.h().y)
+//!     .sum();
+//! assert!((out - 1.12 * 0.02 * 0.02).abs() < 1e-9);
+//! let v = &gas.scalars[t].values;
+//! assert!(gas.cells().iter().all(|&c| v[c] >= 20.0 - 1e-9 && v[c] <= 75.0 + 1e-9));
+//! # Ok::<(), GasError>(())
+//! ```
+#![warn(missing_docs)]
+
 pub mod boundary;
 pub mod error;
 pub mod mesh;

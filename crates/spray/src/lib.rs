@@ -19,6 +19,31 @@
 //! solids); splitting them is the film model's business
 //! (`granflow-psychro`).
 
+//!
+//! # Example
+//! The paper's spray cone (20 deg half-angle, 0.15 m long) pointing down from
+//! a tip 0.2 m above the plate; one particle falls through its axis at
+//! 2 m/s and its residence is the time its centre spends inside.
+//! ```
+//! use granflow_spray::*;
+//! use nalgebra::Vector3;
+//! let zone = SprayZone::new(
+//!     Vector3::new(0.0, 0.0, 0.2),
+//!     -Vector3::z(),
+//!     Shape::Cone { half_angle: 0.3491, length: 0.15 },
+//! )?;
+//! let mut tracker = ResidenceTracker::new(1, Membership::Centre, 1)?;
+//! let dt = 1e-4;
+//! for k in 0..1000 {
+//!     let z = 0.21 - 2.0 * dt * k as f64;
+//!     tracker.record(&zone, k as f64 * dt, dt, &[Vector3::new(0.0, 0.0, z)], &[1.5e-3])?;
+//! }
+//! // 0.15 m at 2 m/s: 75 ms, to one sample.
+//! assert!((tracker.total_times()[0] - 0.075).abs() <= 1.5 * dt);
+//! # Ok::<(), SprayError>(())
+//! ```
+#![warn(missing_docs)]
+
 pub mod error;
 pub mod levels;
 pub mod residence;

@@ -94,11 +94,17 @@ fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
     ys[k - 1] + t * (ys[k] - ys[k - 1])
 }
 
+/// The lid-driven cavity's outcome against Ghia et al. (1982).
 pub struct CavityResult {
+    /// Largest error of u on the vertical centreline, over the lid speed.
     pub u_err: f64,
+    /// Largest error of v on the horizontal centreline, over the lid speed.
     pub v_err: f64,
+    /// Gas steps taken.
     pub steps: u64,
+    /// Simulated time (s).
     pub time: f64,
+    /// Mean pressure iterations per step.
     pub mean_iterations: f64,
 }
 

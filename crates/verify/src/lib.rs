@@ -7,6 +7,8 @@
 //! `granflow verify --json` prints one JSON object per line and quantity
 //! (the interface of DESIGN.md); `--sweep` repeats a case over its cost knob.
 
+#![warn(missing_docs)]
+
 mod chung_ooi;
 mod coupling;
 mod dem;

@@ -20,6 +20,25 @@
 //! A touch's distance is signed: negative behind a one-sided wall or inside
 //! a solid one; its normal points from the wall to the sphere centre.
 
+//!
+//! # Example
+//! The paper's particle (radius 1.5 mm) 1 mm above a plate and inside a
+//! 0.1 m cylinder: one contact, with the plate, 0.5 mm deep, its normal up.
+//! ```
+//! use granflow_walls::*;
+//! use nalgebra::Vector3;
+//! let mut walls = WallSet::new();
+//! walls.push(Wall::primitive(Primitive::Plane { point: Vector3::zeros(), normal: Vector3::z() })?);
+//! let mut out = Vec::new();
+//! walls.contacts(&Vector3::new(0.0, 0.0, 1e-3), 1.5e-3, &mut out);
+//! assert_eq!(out.len(), 1);
+//! let (wall, c) = &out[0];
+//! assert_eq!(*wall, 0);
+//! assert!((c.overlap - 0.5e-3).abs() < 1e-12 && (c.normal - Vector3::z()).norm() < 1e-12);
+//! # Ok::<(), WallError>(())
+//! ```
+#![warn(missing_docs)]
+
 pub mod error;
 mod meridian;
 pub mod mesh;
