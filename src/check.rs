@@ -188,6 +188,16 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             hs.exchange_every as f64 * scene.scene.gas_dt,
             hs.exchange_every as f64 * scene.scene.gas_dt / tau
         );
+        let walls = if hs.wall_coefficient > 0.0 {
+            format!(
+                "{} W/(m2 K) to {:.2} K",
+                hs.wall_coefficient,
+                hs.wall_temperature.unwrap_or(scene.gas.temperature)
+            )
+        } else {
+            "adiabatic".to_string()
+        };
+        let _ = writeln!(o, "  walls {walls}");
     }
     let mesh = &app.mesh;
     let n = mesh.n();

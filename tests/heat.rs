@@ -204,3 +204,45 @@ fn bad_heat_input_names_the_key() {
     let e = err(&TINY.replace("suspension_rate = 2.0e-5", "suspension_rate = -1.0e-5"));
     assert!(e.to_string().contains("spray.suspension_rate"), "{e}");
 }
+
+/// Walls at 20 C with a coefficient: the energy balance still closes to
+/// round-off with the wall heat in it, the walls take heat from the 75 C
+/// gas, and the gas leaves cooler than past adiabatic walls.
+#[test]
+fn cold_walls_take_heat_and_the_balance_still_closes() {
+    let text = TINY.replace(
+        "film_thickness = 1.0e-4",
+        "film_thickness = 1.0e-4\nwall_coefficient = 50.0\nwall_temperature = 293.15",
+    );
+    let cold = Scene::load(&text, "cold walls").expect("valid");
+    let mut a = started(cold);
+    let mut b = started(tiny());
+    let mut worst = 0.0f64;
+    for _ in 0..40 {
+        a.step().expect("steps");
+        b.step().expect("steps");
+        let (h, g) = (a.heat.as_ref().unwrap(), a.gas().unwrap());
+        worst = worst.max(h.energy_balance(g).residual.abs());
+    }
+    let (h, g) = (a.heat.as_ref().unwrap(), a.gas().unwrap());
+    let e = h.energy_balance(g);
+    let (_, coefficient, area) = h.wall().expect("walls exchange heat");
+    assert!(coefficient == 50.0 && area > 0.0);
+    assert!(
+        h.totals.wall_heat < 0.0,
+        "the walls gave heat: {}",
+        h.totals.wall_heat
+    );
+    // Round-off of the contents' sums, as for the adiabatic run.
+    assert!(
+        worst < 1e-10 * e.inflow,
+        "energy balance off by {worst:e} of {e:?}"
+    );
+    let mean_t = |s: &Simulation| {
+        let (g, h) = (s.gas().unwrap(), s.heat.as_ref().unwrap());
+        let k = h.indices().unwrap().0;
+        let c = g.cells();
+        c.iter().map(|&c| g.scalars[k].values[c]).sum::<f64>() / c.len() as f64
+    };
+    assert!(mean_t(&a) < mean_t(&b), "{} vs {}", mean_t(&a), mean_t(&b));
+}

@@ -10,7 +10,9 @@
 //!   The gas enthalpy per kg is `c_h theta + h_0 Y` with a constant humid
 //!   heat `c_h` (moist air at the inlet state) and `h_0 = h_fg(T_0)`; the
 //!   gas density is constant (the projection's, dry air at
-//!   `gas.temperature`). The walls are adiabatic.
+//!   `gas.temperature`). The walls are adiabatic, or with
+//!   `heat.wall_coefficient` exchange `h A (T_w - T)` with the gas of the
+//!   cells beside them (blocked cells, thin walls, wall sides of the mesh).
 //! - Particles: each carries a film (the psychro crate's [`WetParticle`]);
 //!   suspension deposited by the spray zone (Eq. 6-7) feeds it (water to
 //!   the film, solids to the particle, what a covered particle cannot take
@@ -32,7 +34,8 @@
 //! [`Heat::water_balance`] and [`Heat::energy_balance`] close to rounding
 //! within this model. What the model leaves out: the density's and humid
 //! heat's change with temperature and humidity (75 C to 40 C is 11 % in
-//! density; `Y` rising by 0.01 changes `c_h` by 1.9 %), heat to the walls.
+//! density; `Y` rising by 0.01 changes `c_h` by 1.9 %), heat conducted
+//! through the walls (only a coefficient to a wall temperature).
 
 mod persist;
 pub mod records;
@@ -69,6 +72,8 @@ pub struct HeatTotals {
     pub deposited_enthalpy: f64,
     /// Enthalpy the particles gave the gas: sensible heat plus vapour (J).
     pub to_gas: f64,
+    /// Heat the walls gave the gas (J; negative: the walls took it).
+    pub wall_heat: f64,
     /// The gas budget of `Y` (kg: rho times the scalar budget).
     pub vapour: [f64; 3],
     /// The gas budget of `theta` (J: rho c_h times it).
@@ -168,6 +173,8 @@ pub struct Heat {
     out: Vec<(GasSources, bool)>,
     source_t: Vec<f64>,
     source_y: Vec<f64>,
+    /// `(theta_wall, coefficient, [(cell, wall area)])`, with wall heat.
+    wall: Option<(f64, f64, Vec<(u32, f64)>)>,
 }
 
 impl Heat {
@@ -236,6 +243,13 @@ impl Heat {
             out: Vec::new(),
             source_t: Vec::new(),
             source_y: Vec::new(),
+            wall: (h.wall_coefficient > 0.0).then(|| {
+                (
+                    h.wall_temperature.unwrap_or(t_in) - T_REF,
+                    h.wall_coefficient,
+                    Vec::new(),
+                )
+            }),
         }))
     }
 
@@ -250,6 +264,9 @@ impl Heat {
         gas.scalars[ky].volume_value = Some(self.nozzle.1);
         self.indices = Some((kt, ky));
         self.seen = [ScalarBudget::default(); 2];
+        if let Some((_, _, faces)) = &mut self.wall {
+            *faces = wall_faces(gas);
+        }
     }
 
     /// The scalar indices (temperature, humidity) once installed.
@@ -451,6 +468,18 @@ impl Heat {
                 self.source_y[c as usize] += f * sy;
             }
         }
+        // Heat from the walls, explicit over the interval (h A dt / (rho c
+        // eps V) is ~1e-6 for a gas step: far from any stability limit).
+        if let Some((tw, hw, faces)) = &self.wall {
+            let th = &gas.scalars[kt].values;
+            let mut q = 0.0;
+            for &(c, area) in faces {
+                let heat = hw * area * (tw - th[c as usize]) * dt;
+                q += heat;
+                self.source_t[c as usize] += heat / (rho * ch) * rate;
+            }
+            self.totals.wall_heat += q;
+        }
         self.totals.evaporated += evap;
         self.totals.to_gas += to_gas;
         self.last = HeatRates {
@@ -524,11 +553,11 @@ impl Heat {
         let sides = t.sensible[0] + self.h0 * t.vapour[0];
         let nozzle = t.sensible[2] + self.h0 * t.vapour[2];
         let released = t.sensible[1] + self.h0 * t.vapour[1];
-        let inflow = t.deposited_enthalpy + nozzle + sides.max(0.0);
-        let outflow = (-sides).max(0.0);
+        let inflow = t.deposited_enthalpy + nozzle + sides.max(0.0) + t.wall_heat.max(0.0);
+        let outflow = (-sides).max(0.0) + (-t.wall_heat).max(0.0);
         let accumulation = (self.particle_enthalpy() - t.particles_0)
             + (self.gas_enthalpy(gas) - t.gas_0)
-            + (t.to_gas - released);
+            + (t.to_gas + t.wall_heat - released);
         let content = self.particle_enthalpy().abs() + self.gas_enthalpy(gas).abs();
         Balance::new(inflow, outflow, accumulation, content)
     }
@@ -574,6 +603,14 @@ impl Heat {
         }
     }
 
+    /// The energy balance's description of the walls: `(theta_wall,
+    /// coefficient, wetted wall area)` when the walls exchange heat.
+    pub fn wall(&self) -> Option<(f64, f64, f64)> {
+        self.wall
+            .as_ref()
+            .map(|(t, h, f)| (*t + T_REF, *h, f.iter().map(|x| x.1).sum()))
+    }
+
     /// Each particle's moisture content (kg water per kg dry solids), by id.
     pub fn moisture(&self) -> Vec<f64> {
         self.particles.iter().map(|p| p.moisture()).collect()
@@ -599,4 +636,54 @@ impl Heat {
     pub fn set_exchanges(&mut self, k: u64) {
         self.exchanges = k;
     }
+}
+
+/// The open cells next to a wall and the wall area of each (m2): faces to
+/// a blocked cell, faces closed by a thin wall, and the mesh's sides that
+/// are walls.
+fn wall_faces(gas: &Gas) -> Vec<(u32, f64)> {
+    use granflow_gas::{Boundary, Side};
+    let m = gas.mesh();
+    let (n, s, h) = (m.n(), m.stride(), m.h());
+    let area = [h.y * h.z, h.x * h.z, h.x * h.y];
+    let wall_side = |axis: usize, high: bool| {
+        matches!(
+            gas.boundaries()[Side { axis, high }.index()],
+            Boundary::Wall { .. } | Boundary::Slip
+        )
+    };
+    let mut out = Vec::new();
+    for &c in gas.cells() {
+        if m.is_solid(c) {
+            continue;
+        }
+        let x = m.coords(c);
+        let mut a = 0.0;
+        for ax in 0..3 {
+            for high in [false, true] {
+                let (nb, face) = if high {
+                    (c + s[ax], c + s[ax])
+                } else {
+                    (c - s[ax], c)
+                };
+                let at_side = if high {
+                    x[ax] == n[ax] as isize - 1
+                } else {
+                    x[ax] == 0
+                };
+                let wall = if at_side {
+                    wall_side(ax, high)
+                } else {
+                    m.is_solid(nb) || m.is_closed(ax, face)
+                };
+                if wall {
+                    a += area[ax];
+                }
+            }
+        }
+        if a > 0.0 {
+            out.push((c as u32, a));
+        }
+    }
+    out
 }

@@ -8,7 +8,7 @@ use super::records::HeatRow;
 use super::{Heat, HeatRates, HeatTotals};
 use crate::checkpoint::bytes::{ReadError, Reader, Writer};
 
-fn totals_list(t: &HeatTotals) -> [f64; 16] {
+fn totals_list(t: &HeatTotals) -> [f64; 17] {
     [
         t.suspension_taken,
         t.water_to_films,
@@ -26,6 +26,7 @@ fn totals_list(t: &HeatTotals) -> [f64; 16] {
         t.particles_0,
         t.vapour_0,
         t.gas_0,
+        t.wall_heat,
     ]
 }
 
@@ -43,6 +44,8 @@ fn totals_from(v: &[f64]) -> HeatTotals {
         particles_0: v[13],
         vapour_0: v[14],
         gas_0: v[15],
+        // Written since the wall heat (16 totals before).
+        wall_heat: v.get(16).copied().unwrap_or(0.0),
     }
 }
 
@@ -122,8 +125,8 @@ impl Heat {
         }
         self.taken = taken;
         let t = r.f64s("heat totals")?;
-        if t.len() != 16 {
-            return Err(ReadError(format!("{} heat totals, expected 16", t.len())));
+        if t.len() != 16 && t.len() != 17 {
+            return Err(ReadError(format!("{} heat totals, expected 17", t.len())));
         }
         self.totals = totals_from(&t);
         let l = r.f64s("last exchange")?;

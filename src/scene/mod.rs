@@ -457,6 +457,14 @@ pub struct HeatSection {
     /// Bins of the moisture histograms.
     #[serde(default = "d_moisture_bins")]
     pub moisture_bins: usize,
+    /// Heat transfer coefficient between the gas and the walls
+    /// (W/(m2 K)); 0: adiabatic walls (the default).
+    #[serde(default)]
+    pub wall_coefficient: f64,
+    /// Wall temperature (K) for a non-zero `wall_coefficient` (default
+    /// the inlet air's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall_temperature: Option<f64>,
 }
 
 impl Default for HeatSection {
@@ -474,6 +482,8 @@ impl Default for HeatSection {
             exchange_every: 1,
             moisture_times: d_moisture_times(),
             moisture_bins: d_moisture_bins(),
+            wall_coefficient: 0.0,
+            wall_temperature: None,
         }
     }
 }

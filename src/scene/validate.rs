@@ -597,6 +597,17 @@ impl Scene {
                 ),
             ));
         }
+        range(
+            "heat.wall_coefficient",
+            h.wall_coefficient,
+            0.0,
+            1.0e4,
+            "W/(m2 K) (0: adiabatic walls)",
+        )?;
+        t_range(
+            "heat.wall_temperature",
+            h.wall_temperature.unwrap_or(self.gas.temperature),
+        )?;
         if h.moisture_bins == 0 || h.moisture_bins > 10_000 {
             return Err(SceneError::value(
                 "heat.moisture_bins",
