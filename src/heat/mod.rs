@@ -52,6 +52,9 @@ use crate::error::SceneError;
 use crate::scene::Scene;
 pub use records::{HeatRow, Records};
 
+/// Walls exchanging heat: `(theta_wall, coefficient, [(cell, wall area)])`.
+type WallExchange = (f64, f64, Vec<(u32, f64)>);
+
 /// Names of the gas scalars.
 pub const TEMPERATURE: &str = "temperature (T - 273.15 K)";
 /// The moisture content's.
@@ -174,7 +177,7 @@ pub struct Heat {
     source_t: Vec<f64>,
     source_y: Vec<f64>,
     /// `(theta_wall, coefficient, [(cell, wall area)])`, with wall heat.
-    wall: Option<(f64, f64, Vec<(u32, f64)>)>,
+    wall: Option<WallExchange>,
 }
 
 impl Heat {
