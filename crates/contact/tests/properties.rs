@@ -193,12 +193,16 @@ proptest! {
             NormalModel::Linear { stiffness } => std::f64::consts::PI * (pair.m_eff / stiffness).sqrt(),
         };
         let dt = tc / 60.0;
-        let Ok(out) = simulate_impact(&m, &ImpactSetup {
+        let run = simulate_impact(&m, &ImpactSetup {
             a, b: target,
             velocity_a: Vector3::new(v * angle.sin(), 0.0, -v * angle.cos()),
             omega_a: w, velocity_b: Vector3::zeros(), omega_b: Vector3::zeros(),
             dt, phase: phase.min(0.999), scheme: Scheme::Predicted,
-        }) else { return Ok(()); };
+        });
+        // A set-up the harness refuses is not a case (proptest counts the
+        // rejections and fails if most are: the test cannot pass vacuously).
+        prop_assume!(run.is_ok(), "refused: {:?}", run.as_ref().err());
+        let out = run.unwrap();
         // Kinetic energy (translation + rotation) never grows; 1e-9 relative
         // allows for rounding over some hundred steps.
         prop_assert!(out.energy_after <= out.energy_before * (1.0 + 1e-9),

@@ -250,15 +250,14 @@ proptest! {
     /// plus what the clamp counted is the particles' volume, to round-off,
     /// for both methods.
     #[test]
-    fn particle_volume_is_conserved(seed in 0u64..10_000, n in 1usize..60, centre in proptest::bool::ANY) {
-        let mut x = seed.wrapping_add(3);
-        let mut rnd = || {
-            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+    fn particle_volume_is_conserved(
+        at in proptest::collection::vec((0.0..0.024f64, 0.0..0.024f64, 0.0..0.048f64), 1..60),
+        centre in proptest::bool::ANY,
+    ) {
+        let n = at.len();
         let mut p = Particles::new();
-        for _ in 0..n {
-            p.push(Vector3::new(0.024 * rnd(), 0.024 * rnd(), 0.048 * rnd()), R, 1500.0).unwrap();
+        for &(x, y, z) in &at {
+            p.push(Vector3::new(x, y, z), R, 1500.0).unwrap();
         }
         let vf = if centre { VoidFraction::Centre } else { VoidFraction::Divided };
         let c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, vf)).unwrap();

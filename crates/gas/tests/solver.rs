@@ -337,21 +337,20 @@ proptest! {
     /// step: the continuity equation holds to the solver's tolerance, and a
     /// uniform scalar stays uniform.
     #[test]
-    fn continuity_holds_for_any_eps_change(seed in 0u64..1000, amp in 0.0f64..0.65) {
+    fn continuity_holds_for_any_eps_change(
+        e0v in proptest::collection::vec(0.35f64..1.0, 432),
+        dv in proptest::collection::vec(-0.005f64..0.005, 432),
+    ) {
         let (mesh, bc) = column([6, 6, 12]);
         let mut gas = Gas::new(mesh, bc, cfg(1e-4)).unwrap();
         let k = gas.add_scalar("tracer", 1.0, 0.0, 1.0);
         let cells = gas.cells().to_vec();
-        let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
-        let mut rnd = || {
-            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        prop_assert_eq!(cells.len(), e0v.len());
         let mut e0 = gas.eps().to_vec();
         let mut e1 = e0.clone();
-        for &c in &cells {
-            e0[c] = 1.0 - amp * rnd();
-            e1[c] = (e0[c] + 0.01 * (rnd() - 0.5)).clamp(0.35, 1.0);
+        for (i, &c) in cells.iter().enumerate() {
+            e0[c] = e0v[i];
+            e1[c] = (e0v[i] + dv[i]).clamp(0.35, 1.0);
         }
         gas.set_eps(&e0).unwrap();
         gas.set_eps_next(&e1).unwrap();
@@ -365,18 +364,17 @@ proptest! {
     /// The multigrid and Jacobi preconditioners solve the same system to the
     /// same answer (the operator with random conductances, a Dirichlet cell).
     #[test]
-    fn multigrid_and_jacobi_agree(seed in 0u64..1000) {
+    fn multigrid_and_jacobi_agree(
+        g in proptest::collection::vec(0.1f64..1.1, 3 * 210),
+        b in proptest::collection::vec(-0.5f64..0.5, 210),
+    ) {
         let n = [7usize, 6, 5];
         let len = n[0] * n[1] * n[2];
-        let mut x = seed.wrapping_add(17);
-        let mut rnd = || {
-            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        prop_assert_eq!(len, 210);
         let mut lv = pressure::Level::new(n, [false, true, false]);
         for a in 0..3 {
             for c in 0..len {
-                lv.g[a][c] = 0.1 + rnd();
+                lv.g[a][c] = g[a * len + c];
             }
         }
         // No link leaves the box on the non-periodic axes.
@@ -386,7 +384,6 @@ proptest! {
         }
         lv.g_bc[0] = 1.0;
         lv.finish();
-        let b: Vec<f64> = (0..len).map(|_| rnd() - 0.5).collect();
         let mut s = PressureSolver::new(lv);
         s.tolerance = 1e-13;
         let mut xm = vec![0.0; len];
