@@ -1,9 +1,9 @@
 //! One gas step: momentum predictor, pressure equation, correction, scalars.
 //!
 //! Files: this one holds the state, the configuration and the step
-//! (predictor, projection, correction); [`ghosts`] the fixed faces and
-//! ghost layers, [`scalars`] the transported scalars and their budgets,
-//! [`sampling`] the gas at points and the balances.
+//! (predictor, projection, correction); `ghosts.rs` the fixed faces and
+//! ghost layers, `scalars.rs` the transported scalars and their budgets,
+//! `sampling.rs` the gas at points and the balances.
 //!
 //! The volume-averaged equations for an incompressible gas of density rho
 //! and viscosity mu, with the gas fraction eps per cell (Model A):
