@@ -1,7 +1,8 @@
 //! One gas step: momentum predictor, pressure equation, correction, scalars.
 //!
 //! Files: this one holds the state, the configuration and the step
-//! (predictor, projection, correction); `ghosts.rs` the fixed faces and
+//! as its list of stages; `momentum.rs` the predictor, `projection.rs` the
+//! pressure equation and the correction, `ghosts.rs` the fixed faces and
 //! ghost layers, `scalars.rs` the transported scalars and their budgets,
 //! `sampling.rs` the gas at points and the balances.
 //!
@@ -39,6 +40,8 @@ use crate::mesh::Mesh;
 use crate::pressure::{Level, PressureSolver, SolveReport};
 
 mod ghosts;
+mod momentum;
+mod projection;
 mod sampling;
 mod scalars;
 
@@ -583,15 +586,53 @@ impl Gas {
         self.apply_inlets(&eps_in);
         self.eps_next = eps_in;
         let (cfl, visc) = self.check_time_step()?;
-        let dt = self.cfg.dt;
-        let rho = self.cfg.density;
-        let mu = self.cfg.viscosity;
-        let h = self.mesh.h();
-        let s = self.mesh.stride();
         let mut eps = std::mem::take(&mut self.eps);
         let mut eps_next = std::mem::take(&mut self.eps_next);
         self.fill_cell_ghosts(&mut eps, None);
         self.fill_cell_ghosts(&mut eps_next, None);
+        let mut stages = || -> Result<(SolveReport, f64), GasError> {
+            self.old_fluxes(&eps);
+            lap(&mut self.timing.ghosts);
+            self.predict_momentum(&eps, &eps_next);
+            lap(&mut self.timing.momentum);
+            self.assemble_pressure(&eps, &eps_next);
+            lap(&mut self.timing.assembly);
+            let report = self.solve_pressure()?;
+            lap(&mut self.timing.solve);
+            self.correct_velocity();
+            let resid = self.continuity_residual(&eps, &eps_next)?;
+            lap(&mut self.timing.correction);
+            self.transport_scalars(&eps, &eps_next)?;
+            Ok((report, resid))
+        };
+        let outcome = stages();
+        if outcome.is_ok() {
+            eps.copy_from_slice(&eps_next);
+        }
+        self.eps = eps;
+        self.eps_next = eps_next;
+        let (report, resid) = outcome?;
+        // Ghosts of the new field, for interpolation between steps.
+        for a in 0..3 {
+            let mut u = std::mem::take(&mut self.u[a]);
+            self.fill_face_ghosts(a, &mut u);
+            self.u[a] = u;
+        }
+        self.time += self.cfg.dt;
+        lap(&mut self.timing.scalars);
+        Ok(StepReport {
+            pressure: report,
+            continuity_residual: resid,
+            cfl,
+            viscous_number: visc,
+            substeps: 1,
+        })
+    }
+
+    /// Stage 1: the velocity ghosts and the volume fluxes `eps_f u` of the
+    /// old field.
+    fn old_fluxes(&mut self, eps: &[f64]) {
+        let s = self.mesh.stride();
         for a in 0..3 {
             let mut u = std::mem::take(&mut self.u[a]);
             self.fill_face_ghosts(a, &mut u);
@@ -599,7 +640,7 @@ impl Gas {
         }
         // Volume fluxes eps_f u of the old field.
         for b in 0..3 {
-            let (u, e) = (&self.u[b], &eps);
+            let (u, e) = (&self.u[b], eps);
             let sb = s[b];
             self.flux[b]
                 .par_iter_mut()
@@ -612,223 +653,14 @@ impl Gas {
                     };
                 });
         }
-        lap(&mut self.timing.ghosts);
-        // Predictor per axis.
-        let model = self.cfg.model;
-        let g = self.cfg.gravity;
-        let plane = s[2];
-        for a in 0..3 {
-            let sa = s[a];
-            let (u, flux, unknown) = (&self.u[a], &self.flux, &self.unknown[a]);
-            let (drag, src, q, jet, bf) = (
-                &self.drag,
-                &self.source[a],
-                &self.volume_source,
-                &self.jet_velocity,
-                &self.body_force[a],
-            );
-            let (e0, e1) = (&eps, &eps_next);
-            let (us, af) = (&mut self.ustar[a], &mut self.af[a]);
-            // A cell's source goes half to each of its two faces along a, or
-            // all to one if the other is closed, so that the faces carry the
-            // cells' whole source (momentum conservation with the particles).
-            let periodic = self.bc[2 * a] == Boundary::Periodic;
-            let share = |other_open: bool| if periodic || other_open { 0.5 } else { 1.0 };
-            let vol_dt = self.mesh.cell_volume() * dt;
-            let impulse: Vec<f64> = us
-                .par_chunks_mut(plane)
-                .zip(af.par_chunks_mut(plane))
-                .enumerate()
-                .map(|(kp, (us, af))| {
-                    let mut impulse = 0.0;
-                    for o in 0..us.len() {
-                        let f = kp * plane + o;
-                        if !unknown[f] {
-                            us[o] = u[f];
-                            af[o] = 0.0;
-                            continue;
-                        }
-                        let cl = f - sa;
-                        let ef0 = 0.5 * (e0[f] + e0[cl]);
-                        let ef1 = 0.5 * (e1[f] + e1[cl]);
-                        let mut conv = 0.0;
-                        let mut diff = 0.0;
-                        for b in 0..3 {
-                            let sb = s[b];
-                            let (fhi, flo) = if b == a {
-                                (
-                                    0.5 * (flux[a][f] + flux[a][f + sa]),
-                                    0.5 * (flux[a][f - sa] + flux[a][f]),
-                                )
-                            } else {
-                                (
-                                    0.5 * (flux[b][f + sb] + flux[b][cl + sb]),
-                                    0.5 * (flux[b][f] + flux[b][cl]),
-                                )
-                            };
-                            let uhi = tvd(u[f - sb], u[f], u[f + sb], u[f + 2 * sb], fhi);
-                            let ulo = tvd(u[f - 2 * sb], u[f - sb], u[f], u[f + sb], flo);
-                            conv += (fhi * uhi - flo * ulo) / h[b];
-                            let (ehi, elo) = if b == a {
-                                (e0[f], e0[cl])
-                            } else {
-                                (
-                                    0.25 * (e0[f] + e0[cl] + e0[f + sb] + e0[cl + sb]),
-                                    0.25 * (e0[f] + e0[cl] + e0[f - sb] + e0[cl - sb]),
-                                )
-                            };
-                            diff += (ehi * (u[f + sb] - u[f]) - elo * (u[f] - u[f - sb]))
-                                / (h[b] * h[b]);
-                        }
-                        let sf = share(unknown[f + sa]) * src[f] + share(unknown[cl]) * src[cl];
-                        impulse += sf * vol_dt;
-                        let fixed = share(unknown[f + sa]) * bf[f] + share(unknown[cl]) * bf[cl];
-                        let body = ef0 * rho * g[a]
-                            + sf
-                            + fixed
-                            + 0.5 * rho * (q[f] * jet[f][a] + q[cl] * jet[cl][a]);
-                        let kf = 0.5 * (drag[f] + drag[cl]);
-                        let hh = rho * ef0 * u[f] + dt * (-rho * conv + mu * diff + body);
-                        let aa = rho * ef1 + dt * kf;
-                        us[o] = hh / aa;
-                        let e = match model {
-                            ModelForm::A => ef1,
-                            ModelForm::B => 1.0,
-                        };
-                        af[o] = dt * e / aa;
-                    }
-                    impulse
-                })
-                .collect();
-            self.source_impulse[a] = impulse.iter().sum();
-        }
-        // The periodic copy faces take the predicted face 0.
-        let n = self.mesh.n();
-        for a in 0..3 {
-            if self.bc[2 * a + 1] == Boundary::Periodic {
-                for &c in &self.compact {
-                    if self.mesh.coords(c)[a] == 0 {
-                        let top = c + n[a] * s[a];
-                        self.ustar[a][top] = self.ustar[a][c];
-                        self.af[a][top] = self.af[a][c];
-                    }
-                }
-            }
-        }
-        // Pressure equation on the compact cells.
-        let hm = self.mesh.h();
+    }
+
+    /// Stage 5: the continuity residual of the corrected field,
+    /// `max |d(eps)/dt + div(eps u) - q|` (1/s); a non-finite one is an
+    /// error naming the cell.
+    fn continuity_residual(&self, eps: &[f64], eps_next: &[f64]) -> Result<f64, GasError> {
+        let (dt, s, hm) = (self.cfg.dt, self.mesh.stride(), self.mesh.h());
         let cells = &self.compact;
-        {
-            let lv = self.solver.fine_mut();
-            for a in 0..3 {
-                lv.g[a].iter_mut().for_each(|v| *v = 0.0);
-            }
-            lv.g_bc.iter_mut().for_each(|v| *v = 0.0);
-        }
-        let mut g_bc_p = vec![0.0; cells.len()]; // G_bc p_out per cell
-        for (k, &c) in cells.iter().enumerate() {
-            let x = self.mesh.coords(c);
-            let mut b = 0.0;
-            for a in 0..3 {
-                let sa = s[a];
-                let (flo, fhi) = (c, c + sa);
-                let efl = 0.5 * (eps_next[flo] + eps_next[flo - sa]);
-                let efh = 0.5 * (eps_next[fhi] + eps_next[c]);
-                b += (efh * self.ustar[a][fhi] - efl * self.ustar[a][flo]) / hm[a];
-                // Link to the + neighbour (the low face of the next cell).
-                let last = x[a] as usize == n[a] - 1;
-                let lv = self.solver.fine_mut();
-                if !last {
-                    lv.g[a][k] = efh * self.af[a][fhi] / (hm[a] * hm[a]);
-                } else {
-                    match &self.bc[2 * a + 1] {
-                        Boundary::Periodic => {
-                            // The periodic face is stored at i = 0.
-                            let f0 = c - (n[a] - 1) * sa;
-                            let e0 = 0.5 * (eps_next[f0] + eps_next[c]);
-                            lv.g[a][k] = e0 * self.af[a][f0] / (hm[a] * hm[a]);
-                        }
-                        Boundary::Outlet { pressure } => {
-                            let gb = 2.0 * efh * self.af[a][fhi] / (hm[a] * hm[a]);
-                            lv.g_bc[k] += gb;
-                            g_bc_p[k] += gb * pressure;
-                        }
-                        _ => {}
-                    }
-                }
-                if let (0, Boundary::Outlet { pressure }) = (x[a], &self.bc[2 * a]) {
-                    let gb = 2.0 * efl * self.af[a][flo] / (hm[a] * hm[a]);
-                    let lv = self.solver.fine_mut();
-                    lv.g_bc[k] += gb;
-                    g_bc_p[k] += gb * pressure;
-                }
-            }
-            self.rhs[k] = self.volume_source[c] - (eps_next[c] - eps[c]) / dt - b + g_bc_p[k];
-            self.pc[k] = self.p[c];
-        }
-        lap(&mut self.timing.momentum);
-        self.solver.rebuild_hierarchy();
-        lap(&mut self.timing.assembly);
-        let mut pc = std::mem::take(&mut self.pc);
-        let report = self.solver.solve(&self.rhs, &mut pc);
-        lap(&mut self.timing.solve);
-        self.pc = pc;
-        if !report.converged {
-            self.eps = eps;
-            self.eps_next = eps_next;
-            return Err(GasError::PressureSolve {
-                residual: report.relative_residual,
-                iterations: report.iterations,
-            });
-        }
-        for (k, &c) in cells.iter().enumerate() {
-            self.p[c] = self.pc[k];
-        }
-        let mut p = std::mem::take(&mut self.p);
-        self.fill_cell_ghosts(&mut p, None);
-        self.p = p;
-        // Correction.
-        for a in 0..3 {
-            let sa = s[a];
-            let ha = hm[a];
-            let (us, af, unknown, p) = (&self.ustar[a], &self.af[a], &self.unknown[a], &self.p);
-            let mesh = &self.mesh;
-            let bc_lo = &self.bc[2 * a];
-            let bc_hi = &self.bc[2 * a + 1];
-            let na = n[a] as isize;
-            self.u[a].par_iter_mut().enumerate().for_each(|(f, u)| {
-                if !unknown[f] {
-                    *u = us[f];
-                    return;
-                }
-                let ia = mesh.coords(f)[a];
-                let grad = if ia == 0 {
-                    match bc_lo {
-                        Boundary::Outlet { pressure } => (p[f] - pressure) / (0.5 * ha),
-                        _ => (p[f] - p[f - sa]) / ha,
-                    }
-                } else if ia == na {
-                    match bc_hi {
-                        Boundary::Outlet { pressure } => (pressure - p[f - sa]) / (0.5 * ha),
-                        _ => (p[f] - p[f - sa]) / ha,
-                    }
-                } else {
-                    (p[f] - p[f - sa]) / ha
-                };
-                *u = us[f] - af[f] * grad;
-            });
-            // Periodic copy.
-            if *bc_hi == Boundary::Periodic {
-                let mut u = std::mem::take(&mut self.u[a]);
-                for &c in cells {
-                    if self.mesh.coords(c)[a] == 0 {
-                        u[c + n[a] * sa] = u[c];
-                    }
-                }
-                self.u[a] = u;
-            }
-        }
-        // Continuity residual and fluxes of the new field.
         let mut resid = 0.0f64;
         for &c in cells {
             if self.mesh.is_solid(c) {
@@ -844,69 +676,13 @@ impl Gas {
             let r = (eps_next[c] - eps[c]) / dt + d - self.volume_source[c];
             resid = resid.max(r.abs());
             if !r.is_finite() {
-                self.eps = eps;
-                self.eps_next = eps_next;
                 return Err(GasError::NotFinite {
                     step: self.step,
                     cell: c,
                 });
             }
         }
-        lap(&mut self.timing.correction);
-        // Scalars with the new fluxes.
-        if !self.scalars.is_empty() {
-            for b in 0..3 {
-                let (u, e) = (&self.u[b], &eps_next);
-                let sb = s[b];
-                self.flux[b]
-                    .par_iter_mut()
-                    .enumerate()
-                    .for_each(|(f, out)| {
-                        *out = if f >= sb {
-                            0.5 * (e[f] + e[f - sb]) * u[f]
-                        } else {
-                            0.0
-                        };
-                    });
-            }
-            let mut scalars = std::mem::take(&mut self.scalars);
-            for sc in &mut scalars {
-                self.transport(sc, &eps, &eps_next);
-            }
-            let bad = scalars.iter().find_map(|sc| {
-                self.compact
-                    .iter()
-                    .copied()
-                    .find(|&c| !sc.values[c].is_finite())
-            });
-            self.scalars = scalars;
-            if let Some(cell) = bad {
-                self.eps = eps;
-                self.eps_next = eps_next;
-                return Err(GasError::NotFinite {
-                    step: self.step,
-                    cell,
-                });
-            }
-        }
-        eps.copy_from_slice(&eps_next);
-        self.eps = eps;
-        self.eps_next = eps_next;
-        // Ghosts of the new field, for interpolation between steps.
-        for a in 0..3 {
-            let mut u = std::mem::take(&mut self.u[a]);
-            self.fill_face_ghosts(a, &mut u);
-            self.u[a] = u;
-        }
-        self.time += dt;
-        lap(&mut self.timing.scalars);
-        Ok(StepReport {
-            pressure: report,
-            continuity_residual: resid,
-            cfl,
-            viscous_number: visc,
-            substeps: 1,
-        })
+        Ok(resid)
     }
 
     /// Everything of the gas that evolves, to checkpoint it: restored with

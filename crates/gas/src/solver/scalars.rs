@@ -8,8 +8,53 @@ use rayon::prelude::*;
 
 use super::{Gas, Scalar, ScalarBudget, tvd};
 use crate::boundary::Side;
+use crate::error::GasError;
 
 impl Gas {
+    /// Stage 6: every scalar one step with the new fluxes; a non-finite
+    /// value is an error naming the cell.
+    pub(super) fn transport_scalars(
+        &mut self,
+        eps: &[f64],
+        eps_next: &[f64],
+    ) -> Result<(), GasError> {
+        let s = self.mesh.stride();
+        if !self.scalars.is_empty() {
+            for b in 0..3 {
+                let (u, e) = (&self.u[b], eps_next);
+                let sb = s[b];
+                self.flux[b]
+                    .par_iter_mut()
+                    .enumerate()
+                    .for_each(|(f, out)| {
+                        *out = if f >= sb {
+                            0.5 * (e[f] + e[f - sb]) * u[f]
+                        } else {
+                            0.0
+                        };
+                    });
+            }
+            let mut scalars = std::mem::take(&mut self.scalars);
+            for sc in &mut scalars {
+                self.transport(sc, eps, eps_next);
+            }
+            let bad = scalars.iter().find_map(|sc| {
+                self.compact
+                    .iter()
+                    .copied()
+                    .find(|&c| !sc.values[c].is_finite())
+            });
+            self.scalars = scalars;
+            if let Some(cell) = bad {
+                return Err(GasError::NotFinite {
+                    step: self.step,
+                    cell,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// The explicit rate of `eps phi` per cell (compact order): advection
     /// by the new fluxes, diffusion, sources.
     pub(super) fn scalar_rate(&self, phi: &[f64], sc: &Scalar, eps_next: &[f64]) -> Vec<f64> {

@@ -1,0 +1,139 @@
+//! The projection: the pressure equation
+//! `div(eps_f a_f grad p) = q - d(eps)/dt - div(eps_f u*)` on the open
+//! cells (outlets as Dirichlet links), solved by CG with the multigrid
+//! preconditioner, warm-started from the last pressure; then the
+//! correction `u = u* - a_f grad p`.
+
+use rayon::prelude::*;
+
+use super::Gas;
+use crate::boundary::Boundary;
+use crate::error::GasError;
+use crate::pressure::SolveReport;
+
+impl Gas {
+    /// Stage 3: the pressure equation's coefficients and right-hand side,
+    /// and the multigrid hierarchy.
+    pub(super) fn assemble_pressure(&mut self, eps: &[f64], eps_next: &[f64]) {
+        let (dt, s) = (self.cfg.dt, self.mesh.stride());
+        let hm = self.mesh.h();
+        let cells = &self.compact;
+        let n = self.mesh.n();
+        {
+            let lv = self.solver.fine_mut();
+            for a in 0..3 {
+                lv.g[a].iter_mut().for_each(|v| *v = 0.0);
+            }
+            lv.g_bc.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let mut g_bc_p = vec![0.0; cells.len()]; // G_bc p_out per cell
+        for (k, &c) in cells.iter().enumerate() {
+            let x = self.mesh.coords(c);
+            let mut b = 0.0;
+            for a in 0..3 {
+                let sa = s[a];
+                let (flo, fhi) = (c, c + sa);
+                let efl = 0.5 * (eps_next[flo] + eps_next[flo - sa]);
+                let efh = 0.5 * (eps_next[fhi] + eps_next[c]);
+                b += (efh * self.ustar[a][fhi] - efl * self.ustar[a][flo]) / hm[a];
+                // Link to the + neighbour (the low face of the next cell).
+                let last = x[a] as usize == n[a] - 1;
+                let lv = self.solver.fine_mut();
+                if !last {
+                    lv.g[a][k] = efh * self.af[a][fhi] / (hm[a] * hm[a]);
+                } else {
+                    match &self.bc[2 * a + 1] {
+                        Boundary::Periodic => {
+                            // The periodic face is stored at i = 0.
+                            let f0 = c - (n[a] - 1) * sa;
+                            let e0 = 0.5 * (eps_next[f0] + eps_next[c]);
+                            lv.g[a][k] = e0 * self.af[a][f0] / (hm[a] * hm[a]);
+                        }
+                        Boundary::Outlet { pressure } => {
+                            let gb = 2.0 * efh * self.af[a][fhi] / (hm[a] * hm[a]);
+                            lv.g_bc[k] += gb;
+                            g_bc_p[k] += gb * pressure;
+                        }
+                        _ => {}
+                    }
+                }
+                if let (0, Boundary::Outlet { pressure }) = (x[a], &self.bc[2 * a]) {
+                    let gb = 2.0 * efl * self.af[a][flo] / (hm[a] * hm[a]);
+                    let lv = self.solver.fine_mut();
+                    lv.g_bc[k] += gb;
+                    g_bc_p[k] += gb * pressure;
+                }
+            }
+            self.rhs[k] = self.volume_source[c] - (eps_next[c] - eps[c]) / dt - b + g_bc_p[k];
+            self.pc[k] = self.p[c];
+        }
+        self.solver.rebuild_hierarchy();
+    }
+
+    /// Stage 4: solve it; the pressure into the mesh array with its ghosts.
+    pub(super) fn solve_pressure(&mut self) -> Result<SolveReport, GasError> {
+        let mut pc = std::mem::take(&mut self.pc);
+        let report = self.solver.solve(&self.rhs, &mut pc);
+        self.pc = pc;
+        if !report.converged {
+            return Err(GasError::PressureSolve {
+                residual: report.relative_residual,
+                iterations: report.iterations,
+            });
+        }
+        for (k, &c) in self.compact.iter().enumerate() {
+            self.p[c] = self.pc[k];
+        }
+        let mut p = std::mem::take(&mut self.p);
+        self.fill_cell_ghosts(&mut p, None);
+        self.p = p;
+        Ok(report)
+    }
+
+    /// Stage 5: the correction `u = u* - a_f grad p` (outlets at half a
+    /// cell), periodic copies.
+    pub(super) fn correct_velocity(&mut self) {
+        let (s, hm, n) = (self.mesh.stride(), self.mesh.h(), self.mesh.n());
+        let cells = &self.compact;
+        for a in 0..3 {
+            let sa = s[a];
+            let ha = hm[a];
+            let (us, af, unknown, p) = (&self.ustar[a], &self.af[a], &self.unknown[a], &self.p);
+            let mesh = &self.mesh;
+            let bc_lo = &self.bc[2 * a];
+            let bc_hi = &self.bc[2 * a + 1];
+            let na = n[a] as isize;
+            self.u[a].par_iter_mut().enumerate().for_each(|(f, u)| {
+                if !unknown[f] {
+                    *u = us[f];
+                    return;
+                }
+                let ia = mesh.coords(f)[a];
+                let grad = if ia == 0 {
+                    match bc_lo {
+                        Boundary::Outlet { pressure } => (p[f] - pressure) / (0.5 * ha),
+                        _ => (p[f] - p[f - sa]) / ha,
+                    }
+                } else if ia == na {
+                    match bc_hi {
+                        Boundary::Outlet { pressure } => (pressure - p[f - sa]) / (0.5 * ha),
+                        _ => (p[f] - p[f - sa]) / ha,
+                    }
+                } else {
+                    (p[f] - p[f - sa]) / ha
+                };
+                *u = us[f] - af[f] * grad;
+            });
+            // Periodic copy.
+            if *bc_hi == Boundary::Periodic {
+                let mut u = std::mem::take(&mut self.u[a]);
+                for &c in cells {
+                    if self.mesh.coords(c)[a] == 0 {
+                        u[c + n[a] * sa] = u[c];
+                    }
+                }
+                self.u[a] = u;
+            }
+        }
+    }
+}
