@@ -9,7 +9,7 @@
 //! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [every-step|frozen]`
 //! (the last: how often the drag law is evaluated)
 
-use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
 use granflow_dem::fill::random_fill;
 use granflow_dem::{Dem, DemConfig, Particles};
@@ -61,7 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         3e-4,
         Vector3::repeat(-1e-3),
         Vector3::new(w, w, l) + Vector3::repeat(1e-3),
-        Material::from_shear_modulus(1e8, 0.25)?,
+        granflow_contact::paper::material(),
     );
     dcfg.gravity = Vector3::new(0.0, 0.0, -9.81);
     dcfg.wall = WallMaterial::Rigid;

@@ -6,13 +6,13 @@
 //! `cargo run --release --example contact_worked_numbers`
 
 use granflow_contact::{
-    ContactModel, ContactSpec, DampingMapping, Hertz, Material, MindlinNoSlip, NormalLaw,
-    NormalShape, PairProperties, Sphere, TangentialLaw, WallMaterial, achieved_restitution, beta,
+    ContactModel, ContactSpec, DampingMapping, Hertz, MindlinNoSlip, NormalLaw, NormalShape,
+    PairProperties, Sphere, TangentialLaw, WallMaterial, achieved_restitution, beta,
     damping_coefficient, hertz_impact, rayleigh_time_step,
 };
 
 fn main() -> Result<(), granflow_contact::ContactError> {
-    let mat = Material::from_shear_modulus(1.0e8, 0.25)?;
+    let mat = granflow_contact::paper::material();
     let p = Sphere::new(1.5e-3, 1500.0, mat)?;
     let e = 0.8;
     let tsuji = damping_coefficient(NormalShape::Hertz, e, DampingMapping::Tsuji)?;

@@ -6,7 +6,7 @@
 //!
 //! `cargo run --release --example dem_bed_timing -- STEPS`
 
-use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_dem::fill::lattice_fill;
 use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
@@ -45,7 +45,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         gravity: Vector3::new(0.0, 0.0, -9.81),
         lo: Vector3::new(-0.01, -0.01, -0.01),
         hi: Vector3::new(0.08, 0.08, 0.25),
-        material: Material::from_shear_modulus(1e8, 0.25)?,
+        material: granflow_contact::paper::material(),
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,

@@ -10,7 +10,7 @@
 //! `cargo run --release --example dem_poured_bed_timing -- BED.txt BOX_SIDE STEPS`
 
 use granflow_contact::{
-    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, Material, WallMaterial,
+    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, WallMaterial,
 };
 use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
@@ -49,7 +49,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         walls.push(Wall::primitive(Primitive::Plane { point, normal })?);
     }
-    let material = Material::from_shear_modulus(1e8, 0.25)?;
+    let material = granflow_contact::paper::material();
     let mut cfg = DemConfig::new(
         2e-6,
         6e-4,

@@ -10,7 +10,7 @@ use granflow_contact::*;
 use nalgebra::Vector3;
 
 fn main() -> Result<(), ContactError> {
-    let p = Sphere::new(1.5e-3, 1500.0, Material::from_shear_modulus(1.0e8, 0.25)?)?;
+    let p = Sphere::new(1.5e-3, 1500.0, granflow_contact::paper::material())?;
     let base = ContactSpec::hertz_mindlin(0.8, 0.1);
     // LIGGGHTS-like: Tsuji mapping, damping at the half-step velocity and at
     // the instant (but still never attractive); granflow's default.

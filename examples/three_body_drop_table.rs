@@ -6,7 +6,7 @@
 //! `cargo run --release --example three_body_drop_table`
 
 use granflow::verify::three_body_drop;
-use granflow_contact::{ContactSpec, DampingMapping, DampingQuadrature, Material, WallMaterial};
+use granflow_contact::{ContactSpec, DampingMapping, DampingQuadrature, WallMaterial};
 
 fn main() {
     let base = ContactSpec::hertz_mindlin(0.8, 0.1);
@@ -17,7 +17,7 @@ fn main() {
     };
     // The plate of the same material as the particles (LIGGGHTS's
     // wall/gran takes the wall's material from the atom type).
-    let plate = WallMaterial::Elastic(Material::from_shear_modulus(1.0e8, 0.25).expect("valid"));
+    let plate = WallMaterial::Elastic(granflow_contact::paper::material());
     println!("v phase pair_e_liggghts_like rebound_liggghts_like pair_e_default rebound_default");
     for v in [0.5, 1.0, 5.0] {
         for k in 0..4 {

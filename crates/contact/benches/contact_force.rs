@@ -5,6 +5,7 @@
 //! `cargo bench -p granflow-contact --bench contact_force`
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use granflow_contact::paper;
 use granflow_contact::*;
 use nalgebra::Vector3;
 use std::hint::black_box;
@@ -60,12 +61,7 @@ impl KernelVisitor for Loop<'_> {
 }
 
 fn bench(c: &mut Criterion) {
-    let p = Sphere::new(
-        1.5e-3,
-        1500.0,
-        Material::from_shear_modulus(1e8, 0.25).unwrap(),
-    )
-    .unwrap();
+    let p = Sphere::new(1.5e-3, 1500.0, paper::material()).unwrap();
     let pair = PairProperties::particle_particle(&p, &p);
     let hm = ContactSpec::hertz_mindlin(0.8, 0.1);
     let models = [

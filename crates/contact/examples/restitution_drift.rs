@@ -4,11 +4,12 @@
 //!
 //! `cargo run --release -p granflow-contact --example restitution_drift`
 use granflow_contact::impact::{ImpactSetup, Scheme, Target, simulate_impact};
+use granflow_contact::paper;
 use granflow_contact::*;
 use nalgebra::Vector3;
 
 fn main() -> Result<(), ContactError> {
-    let p = Sphere::new(1.5e-3, 1500.0, Material::from_shear_modulus(1.0e8, 0.25)?)?;
+    let p = Sphere::new(1.5e-3, 1500.0, paper::material())?;
     let dt: f64 = std::env::args()
         .nth(1)
         .map_or(2.0e-6, |s| s.parse().unwrap());

@@ -54,6 +54,7 @@ pub mod material;
 pub mod model;
 pub mod normal;
 pub mod pair;
+pub mod paper;
 pub mod rolling;
 pub mod tangential;
 pub mod timestep;

@@ -1,6 +1,6 @@
 //! Bad input, hard cases and invariants of the coupling.
 
-use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_coupling::*;
 use granflow_dem::{Dem, DemConfig, Particles};
 use granflow_drag::{DragLaw, DragModel};
@@ -23,7 +23,7 @@ fn dem(p: Particles, dt: f64) -> Dem {
             3e-4,
             Vector3::repeat(-0.01),
             Vector3::new(0.034, 0.034, 0.058),
-            Material::from_shear_modulus(1e8, 0.25).unwrap(),
+            granflow_contact::paper::material(),
         )
     };
     Dem::new(
@@ -349,7 +349,7 @@ fn particles_removed_by_the_engine_are_an_error_not_a_panic() {
         3e-4,
         Vector3::zeros(),
         Vector3::new(0.024, 0.024, 0.022),
-        Material::from_shear_modulus(1e8, 0.25).unwrap(),
+        granflow_contact::paper::material(),
     );
     c.leaving = granflow_dem::Leaving::Remove;
     let d = Dem::new(

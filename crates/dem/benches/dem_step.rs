@@ -4,7 +4,7 @@
 //! `cargo bench -p granflow-dem --bench dem_step`
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_dem::fill::lattice_fill;
 use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
@@ -42,7 +42,7 @@ fn bench(c: &mut Criterion) {
             gravity: Vector3::new(0.0, 0.0, -9.81),
             lo: Vector3::new(-0.01, -0.01, -0.01),
             hi: Vector3::new(l + 0.01, l + 0.01, 0.25),
-            material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
+            material: granflow_contact::paper::material(),
             wall: WallMaterial::Rigid,
             leaving: Leaving::Error,
             sort_every: 20,

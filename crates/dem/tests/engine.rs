@@ -1,6 +1,6 @@
 //! Engine behaviour: input errors, bounds, history across rebuilds.
 
-use granflow_contact::{ContactModel, ContactSpec, Material, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_dem::*;
 use granflow_walls::{Primitive, Wall, WallSet};
 use nalgebra::Vector3;
@@ -12,7 +12,7 @@ fn cfg() -> DemConfig {
         gravity: Vector3::zeros(),
         lo: Vector3::repeat(-0.05),
         hi: Vector3::repeat(0.05),
-        material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
+        material: granflow_contact::paper::material(),
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,

@@ -1,6 +1,6 @@
 //! Hard cases of the DEM engine.
 
-use granflow_contact::{ContactModel, ContactSpec, Material, PairProperties, Sphere, WallMaterial};
+use granflow_contact::{ContactModel, ContactSpec, PairProperties, Sphere, WallMaterial};
 use granflow_dem::fill::lattice_fill;
 use granflow_dem::*;
 use granflow_walls::{Frame, Primitive, Rim, Wall, WallSet};
@@ -15,7 +15,7 @@ fn cfg(lo: Vector3<f64>, hi: Vector3<f64>, g: f64) -> DemConfig {
         gravity: Vector3::new(0.0, 0.0, -g),
         lo,
         hi,
-        material: Material::from_shear_modulus(1e8, 0.25).unwrap(),
+        material: granflow_contact::paper::material(),
         wall: WallMaterial::Rigid,
         leaving: Leaving::Error,
         sort_every: 20,
@@ -54,7 +54,7 @@ fn column_of_100_settles_to_the_hertz_height_and_does_not_creep() {
         cfg(Vector3::repeat(-0.01), Vector3::new(0.01, 0.01, 0.31), 9.81),
     )
     .unwrap();
-    let s = Sphere::new(R, 1500.0, Material::from_shear_modulus(1e8, 0.25).unwrap()).unwrap();
+    let s = Sphere::new(R, 1500.0, granflow_contact::paper::material()).unwrap();
     let pp = PairProperties::particle_particle(&s, &s);
     let pw = PairProperties::particle_wall(&s, &WallMaterial::Rigid);
     let w = s.mass() * 9.81;

@@ -64,7 +64,7 @@ const R: f64 = 1.5e-3;
 const RHO_P: f64 = 1500.0;
 
 fn material() -> Material {
-    Material::from_shear_modulus(1.0e8, 0.25).expect("paper material")
+    granflow_contact::paper::material()
 }
 
 fn suspension(gas: &GasConfig) -> Suspension {

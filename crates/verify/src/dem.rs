@@ -59,7 +59,7 @@ pub fn cases() -> Vec<Case> {
 }
 
 fn material() -> Material {
-    Material::from_shear_modulus(1.0e8, 0.25).expect("paper material")
+    granflow_contact::paper::material()
 }
 
 fn config(dt: f64, lo: Vector3<f64>, hi: Vector3<f64>, gravity: f64) -> DemConfig {

@@ -15,8 +15,8 @@
 
 use granflow_contact::impact::{ImpactOutcome, ImpactSetup, Scheme, Target};
 use granflow_contact::{
-    ContactModel, ContactSpec, DampingMapping, Material, NormalShape, PairProperties, Sphere,
-    WallMaterial, achieved_restitution, damping_coefficient, hertz_impact, rayleigh_time_step,
+    ContactModel, ContactSpec, DampingMapping, NormalShape, PairProperties, Sphere, WallMaterial,
+    achieved_restitution, damping_coefficient, hertz_impact, rayleigh_time_step,
 };
 use granflow_dem::impact::engine_impact;
 use nalgebra::Vector3;
@@ -36,7 +36,7 @@ pub fn case() -> Case {
 }
 
 pub(crate) fn paper_particle() -> Sphere {
-    let m = Material::from_shear_modulus(1.0e8, 0.25).expect("paper material is valid");
+    let m = granflow_contact::paper::material();
     Sphere::new(1.5e-3, 1500.0, m).expect("paper particle is valid")
 }
 

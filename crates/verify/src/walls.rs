@@ -12,7 +12,7 @@
 //!   value for 11 m/s.
 
 use granflow_contact::{
-    ContactHistory, ContactKinematics, ContactModel, ContactSpec, Material, PairProperties, Sphere,
+    ContactHistory, ContactKinematics, ContactModel, ContactSpec, PairProperties, Sphere,
     SphereMotion, TangentialModel, WallMaterial, hertz_impact,
 };
 use granflow_walls::raster::cell_fractions;
@@ -474,7 +474,7 @@ fn leak(opts: &Options) -> Vec<Quantity> {
         .expect("valid"),
     );
     set.push(Wall::primitive(draft_tube(Rim::Rounded)).expect("valid"));
-    let mat = Material::from_shear_modulus(1.0e8, 0.25).expect("paper material");
+    let mat = granflow_contact::paper::material();
     let sphere = Sphere::new(r, 1500.0, mat).expect("paper particle");
     let pair = PairProperties::particle_wall(&sphere, &WallMaterial::Rigid);
     let spec = ContactSpec {
