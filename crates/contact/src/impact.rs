@@ -49,6 +49,47 @@ pub struct ImpactSetup {
     pub scheme: Scheme,
 }
 
+impl ImpactSetup {
+    /// Sphere `a` meeting a wall head-on at `speed` (m/s), no spin, contact
+    /// at the start of a step, the predicted-velocity scheme.
+    ///
+    /// # Examples
+    /// The paper's particle onto a rigid plate at 1 m/s, 200 steps per
+    /// Hertz contact: the restitution the model promises.
+    /// ```
+    /// use granflow_contact::impact::{ImpactSetup, simulate_impact};
+    /// use granflow_contact::{ContactModel, WallMaterial, hertz_impact, paper, PairProperties};
+    /// let s = paper::sphere();
+    /// let tc = hertz_impact(&PairProperties::particle_wall(&s, &WallMaterial::Rigid), 1.0).unwrap().duration;
+    /// let model = ContactModel::new(paper::contact_spec()).unwrap();
+    /// let out = simulate_impact(&model, &ImpactSetup::on_wall(s, WallMaterial::Rigid, 1.0, tc / 200.0)).unwrap();
+    /// assert!((out.restitution - paper::RESTITUTION).abs() < 2e-3);
+    /// ```
+    pub fn on_wall(a: Sphere, wall: WallMaterial, speed: f64, dt: f64) -> Self {
+        Self::head_on(a, Target::Wall(wall), speed, dt)
+    }
+
+    /// Sphere `a` meeting sphere `b` (at rest) head-on at `speed` (m/s), as
+    /// [`ImpactSetup::on_wall`].
+    pub fn pair(a: Sphere, b: Sphere, speed: f64, dt: f64) -> Self {
+        Self::head_on(a, Target::Sphere(b), speed, dt)
+    }
+
+    fn head_on(a: Sphere, b: Target, speed: f64, dt: f64) -> Self {
+        Self {
+            a,
+            b,
+            velocity_a: Vector3::new(0.0, 0.0, -speed),
+            omega_a: Vector3::zeros(),
+            velocity_b: Vector3::zeros(),
+            omega_b: Vector3::zeros(),
+            dt,
+            phase: 0.0,
+            scheme: Scheme::Predicted,
+        }
+    }
+}
+
 /// The velocity a velocity-Verlet step hands to velocity-dependent forces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Scheme {
