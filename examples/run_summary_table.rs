@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .map(|f| Ok(serde_json::from_str(&std::fs::read_to_string(f)?)?))
         .collect::<Result<_, Box<dyn std::error::Error>>>()?;
-    let rows: [(&str, &str, f64); 24] = [
+    let rows: [(&str, &str, f64); 31] = [
         ("particles", "particles", 1.0),
         ("settling (s simulated)", "settle_time_s", 1.0),
         ("coupled time (s)", "coupled_time_s", 1.0),
@@ -68,6 +68,33 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "max_gas_balance_residual",
             1.0,
         ),
+        ("heat: evaporated (kg)", "/heat/evaporated_kg", 1.0),
+        (
+            "heat: liquid on the particles (kg)",
+            "/heat/liquid_on_particles_kg",
+            1.0,
+        ),
+        (
+            "heat: last evaporation rate (kg/s)",
+            "/heat/last_evaporation_kg_s",
+            1.0,
+        ),
+        (
+            "heat: outlet temperature (K)",
+            "/heat/outlet_temperature_k",
+            1.0,
+        ),
+        ("heat: outlet humidity (g/kg)", "/heat/outlet_humidity", 1e3),
+        (
+            "heat: worst water balance residual",
+            "/heat/max_water_residual",
+            1.0,
+        ),
+        (
+            "heat: worst energy balance residual",
+            "/heat/max_energy_residual",
+            1.0,
+        ),
         ("particle-steps per second", "particle_steps_per_s", 1.0),
         ("wall time (s)", "wall_s", 1.0),
     ];
@@ -112,7 +139,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     fmt(&r["median_tube_cycle_s"], 1.0)
                 )
             } else {
-                r.get(key).map_or("-".into(), |v| fmt(v, scale))
+                let v = if key.starts_with('/') {
+                    r.pointer(key)
+                } else {
+                    r.get(key)
+                };
+                v.map_or("-".into(), |v| fmt(v, scale))
             };
             print!(" {cell} |");
         }
