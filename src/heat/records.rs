@@ -129,13 +129,22 @@ pub fn histogram(values: &[f64], bins: usize, hi: f64) -> Vec<usize> {
     h
 }
 
-/// `moisture.csv`: one row per histogram time and bin.
-pub fn moisture_csv(records: &Records, bins: usize, full_cover: f64) -> String {
+/// The histograms' upper end: the largest moisture recorded, or the
+/// full-cover moisture if nothing is wet yet (the films of a drying bed
+/// hold far less than a covering film: bins up to it would put every
+/// particle in the first).
+pub fn moisture_range(records: &Records, full_cover: f64) -> f64 {
     let hi = records
         .moisture
         .iter()
         .flat_map(|(_, v)| v.iter().copied())
-        .fold(full_cover, f64::max);
+        .fold(0.0, f64::max);
+    if hi > 0.0 { hi } else { full_cover }
+}
+
+/// `moisture.csv`: one row per histogram time and bin.
+pub fn moisture_csv(records: &Records, bins: usize, full_cover: f64) -> String {
+    let hi = moisture_range(records, full_cover);
     let mut s = String::from("time_s,moisture_lo_kg_kg,moisture_hi_kg_kg,particles\n");
     for (t, v) in &records.moisture {
         for (k, c) in histogram(v, bins, hi).iter().enumerate() {

@@ -411,11 +411,7 @@ impl Output {
                     message: e,
                 }
             };
-            let hi = r
-                .moisture
-                .iter()
-                .flat_map(|(_, v)| v.iter().copied())
-                .fold(full, f64::max);
+            let hi = crate::heat::records::moisture_range(r, full);
             let curves: Vec<(f64, Vec<usize>)> = r
                 .moisture
                 .iter()
