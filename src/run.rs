@@ -141,8 +141,15 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
     let mut sim = match &opts.restart {
         Some(path) => {
             let s = checkpoint::read(path, scene.clone())?;
+            // The time series continues: rows an earlier run wrote into
+            // this folder before the checkpoint's time are kept.
+            let kept = if s.coupled() {
+                out.keep_rows_before(s.time - 0.5 * interval_s)
+            } else {
+                0
+            };
             rep.line(&format!(
-                "restarted from {} at t = {:.5} s ({})",
+                "restarted from {} at t = {:.5} s ({}); {kept} earlier time-series rows kept",
                 path.display(),
                 s.time,
                 if s.coupled() {

@@ -87,6 +87,33 @@ fn tiny_run_writes_its_outputs_and_restarts() {
     ]);
     assert!(o.status.success(), "{}", text(&o));
     assert!((summary(&more)["coupled_time_s"].as_f64().unwrap() - 0.006).abs() < 1e-9);
+    // ... and into its own folder: the time series keeps the rows before
+    // the checkpoint, once each, and goes on.
+    let before = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    let o = granflow(&[
+        "run",
+        "tests/data/tiny_wurster.toml",
+        "--duration",
+        "0.006",
+        "--restart",
+        ck.to_str().unwrap(),
+        "--out",
+        d,
+        "--force",
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let after = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    let times = |t: &str| {
+        t.lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().parse::<f64>().unwrap())
+            .collect::<Vec<_>>()
+    };
+    let (tb, ta) = (times(&before), times(&after));
+    assert_eq!(ta[..tb.len() - 1], tb[..tb.len() - 1], "earlier rows lost");
+    assert!(ta.windows(2).all(|w| w[1] > w[0]), "rows repeated: {ta:?}");
+    assert!(*ta.last().unwrap() > 0.0059, "{ta:?}");
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_dir_all(&more);
 }

@@ -98,6 +98,22 @@ impl Output {
         })
     }
 
+    /// Keep the rows of an earlier run's `timeseries.csv` in this folder
+    /// that lie before `time` (a restart continuing into the same folder);
+    /// how many.
+    pub fn keep_rows_before(&mut self, time: f64) -> usize {
+        let Ok(text) = std::fs::read_to_string(self.dir.join("timeseries.csv")) else {
+            return 0;
+        };
+        self.rows = text
+            .lines()
+            .skip(1)
+            .filter_map(Observation::parse)
+            .filter(|r| r.time < time - 1e-9)
+            .collect();
+        self.rows.len()
+    }
+
     /// Write a file into the folder atomically.
     pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), SceneError> {
         write_file(&self.dir, name, bytes)

@@ -77,6 +77,39 @@ impl Observation {
     }
 }
 
+impl Observation {
+    /// A row of `timeseries.csv` read back (a restart into the same folder
+    /// keeps the rows before it); `None` for a line of another layout.
+    pub fn parse(line: &str) -> Option<Self> {
+        let v: Vec<&str> = line.split(',').collect();
+        if v.len() != 18 {
+            return None;
+        }
+        let f = |k: usize| v[k].trim().parse::<f64>().ok();
+        let u = |k: usize| v[k].trim().parse::<usize>().ok();
+        Some(Self {
+            time: f(0)?,
+            pressure_drop: f(1)?,
+            dp_over_weight: f(2)?,
+            bed_height: f(3)?,
+            in_spray_zone: u(4)?,
+            in_tube: u(5)?,
+            tube_vz: f(6)?,
+            annulus_vz: f(7)?,
+            tube_flux: f(8)?,
+            clamped_volume: f(9)?,
+            sprayed: f(10)?,
+            deposited: f(11)?,
+            overspray: f(12)?,
+            gas_residual: f(13)?,
+            substeps: v[14].trim().parse().ok()?,
+            pressure_iterations: u(15)?,
+            wall_s: f(16)?,
+            particle_steps_per_s: f(17)?,
+        })
+    }
+}
+
 /// The bed's weight per plate area less buoyancy (Pa).
 pub fn weight_per_area(sim: &Simulation) -> f64 {
     let p = &sim.dem().particles;
