@@ -174,6 +174,7 @@ pub struct Heat {
     exchanges: u64,
     at: Vec<(f64, f64, f64, f64)>,
     out: Vec<(GasSources, bool)>,
+    next: Vec<WetParticle>,
     source_t: Vec<f64>,
     source_y: Vec<f64>,
     /// `(theta_wall, coefficient, [(cell, wall area)])`, with wall heat.
@@ -244,6 +245,7 @@ impl Heat {
             exchanges: 0,
             at: Vec::new(),
             out: Vec::new(),
+            next: Vec::new(),
             source_t: Vec::new(),
             source_y: Vec::new(),
             wall: (h.wall_coefficient > 0.0).then(|| {
@@ -391,12 +393,16 @@ impl Heat {
         let air =
             Psychrometrics::with_curve(p, curve).map_err(|e| SceneError::physics("heat", e))?;
         self.out.resize(np, (GasSources::default(), false));
-        self.particles
+        // Every film steps in a copy; the films are written only when all
+        // steps succeeded (a failed step leaves the whole bed as it was).
+        self.next.clear();
+        self.next.extend_from_slice(&self.particles);
+        self.next
             .par_iter_mut()
             .zip(self.at.par_iter())
             .zip(self.out.par_iter_mut())
             .enumerate()
-            .try_for_each(|(id, ((wp, &(ta, ya, eps, slip)), out))| {
+            .try_for_each(|(id, ((next, &(ta, ya, eps, slip)), out))| {
                 let clamped = !(0.2..=1.0).contains(&eps);
                 // The gas's properties at the particle's own temperature and
                 // humidity (ideal gas; moist-air viscosity, conductivity and
@@ -419,7 +425,7 @@ impl Heat {
                 let c = TransferCoefficients::new(
                     corr,
                     &props,
-                    wp.diameter,
+                    next.diameter,
                     slip,
                     eps.clamp(0.2, 1.0),
                 )
@@ -434,8 +440,7 @@ impl Heat {
                     beta_mass: c.beta_mass,
                     curve,
                 };
-                let mut next = *wp;
-                let src = film::dry(&mut next, &fp, &s, dt).map_err(|e| {
+                let src = film::dry(next, &fp, &s, dt).map_err(|e| {
                     SceneError::physics(
                         "film step",
                         format!(
@@ -443,10 +448,10 @@ impl Heat {
                         ),
                     )
                 })?;
-                *wp = next;
                 *out = (src, clamped);
                 Ok::<(), SceneError>(())
             })?;
+        std::mem::swap(&mut self.particles, &mut self.next);
         // Sources per unit volume and second for the next gas steps.
         let len = gas.mesh().len();
         let rate = 1.0 / (gas.mesh().cell_volume() * dt);
