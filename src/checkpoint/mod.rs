@@ -8,8 +8,9 @@
 //! counters, the DEM state (particles with their extra columns, pair list
 //! and histories, wall histories, positions at the last list build,
 //! counters), the gas state if coupled (face velocities, pressure, eps,
-//! scalars), the spray and draft-tube trackers and the liquid totals, and
-//! an FNV-1a checksum of everything before it. Nothing random is drawn
+//! scalars), the spray and draft-tube trackers and the liquid totals, the
+//! heat state of a coupled heat run (films, totals, records, the pending
+//! sources), and an FNV-1a checksum of everything before it. Nothing random is drawn
 //! after the filling, so no generator state is kept.
 //!
 //! A checkpoint of another scene is refused with the first key that
