@@ -632,13 +632,19 @@ impl Gas {
     /// Stage 1: the velocity ghosts and the volume fluxes `eps_f u` of the
     /// old field.
     fn old_fluxes(&mut self, eps: &[f64]) {
-        let s = self.mesh.stride();
         for a in 0..3 {
             let mut u = std::mem::take(&mut self.u[a]);
             self.fill_face_ghosts(a, &mut u);
             self.u[a] = u;
         }
         // Volume fluxes eps_f u of the old field.
+        self.volume_fluxes(eps);
+    }
+
+    /// The face volume fluxes `eps_f u` of the present velocities with the
+    /// cell gas fraction `eps`, into `flux`.
+    pub(super) fn volume_fluxes(&mut self, eps: &[f64]) {
+        let s = self.mesh.stride();
         for b in 0..3 {
             let (u, e) = (&self.u[b], eps);
             let sb = s[b];

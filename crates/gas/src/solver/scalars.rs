@@ -18,22 +18,8 @@ impl Gas {
         eps: &[f64],
         eps_next: &[f64],
     ) -> Result<(), GasError> {
-        let s = self.mesh.stride();
         if !self.scalars.is_empty() {
-            for b in 0..3 {
-                let (u, e) = (&self.u[b], eps_next);
-                let sb = s[b];
-                self.flux[b]
-                    .par_iter_mut()
-                    .enumerate()
-                    .for_each(|(f, out)| {
-                        *out = if f >= sb {
-                            0.5 * (e[f] + e[f - sb]) * u[f]
-                        } else {
-                            0.0
-                        };
-                    });
-            }
+            self.volume_fluxes(eps_next);
             let mut scalars = std::mem::take(&mut self.scalars);
             for sc in &mut scalars {
                 self.transport(sc, eps, eps_next);
