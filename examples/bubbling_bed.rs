@@ -6,8 +6,11 @@
 //! pressure drop over the weight every 0.1 s, and at the end the time split
 //! between DEM, coupling and gas.
 //!
-//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [every-step|frozen]`
-//! (the last: how often the drag law is evaluated)
+//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [every-step|frozen] [PTOL]`
+//! (how often the drag law is evaluated; the pressure solve's relative
+//! tolerance, 1e-8 by default, its absolute one a tenth of it in 1/s).
+//! The end also gives the gas step's split by stage and its mean CG
+//! iterations and sub-steps.
 
 use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
@@ -27,6 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some("frozen") => granflow_coupling::DragUpdate::Frozen,
         _ => granflow_coupling::DragUpdate::EveryStep,
     };
+    let ptol: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1e-8);
     let (r, rho_p) = (1.5e-3, 1500.0);
     let (w, l, h) = (0.108, 0.3, 0.006);
     let mut walls = WallSet::new();
@@ -72,8 +76,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut gcfg = GasConfig::air_75c(dem_dt * interval as f64);
     gcfg.gravity = Vector3::new(0.0, 0.0, -9.81);
     gcfg.max_substeps = 4;
-    gcfg.pressure_tolerance = 1e-8;
-    gcfg.divergence_tolerance = 1e-9;
+    gcfg.pressure_tolerance = ptol;
+    gcfg.divergence_tolerance = 0.1 * ptol;
     let s = Suspension {
         diameter: 2.0 * r,
         particle_density: rho_p,
@@ -126,8 +130,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let per_report = (0.1 / gcfg.dt).round() as usize;
     let reports = (seconds / 0.1).round() as usize;
     let wall = std::time::Instant::now();
+    let (mut iterations, mut substeps, mut gas_steps) = (0usize, 0u64, 0u64);
     for k in 1..=reports {
-        let last = c.run(per_report)?.expect("ran");
+        // On a worker of the pool, as `Coupling::run` does.
+        let last = rayon::scope(|_| -> Result<_, granflow_coupling::CouplingError> {
+            let mut last = None;
+            for _ in 0..per_report {
+                let r = c.step()?;
+                iterations += r.gas.pressure.iterations;
+                substeps += u64::from(r.gas.substeps);
+                gas_steps += 1;
+                last = Some(r);
+            }
+            Ok(last.expect("ran"))
+        })?;
         let m = c.gas.mesh();
         let mut p0 = 0.0;
         for j in 0..nc as isize {
@@ -150,12 +166,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t = c.timing();
     let total = wall.elapsed().as_secs_f64();
     println!(
-        "time split: DEM {:.1} s, coupling {:.1} s ({:.1} % of DEM), gas {:.1} s; total {total:.1} s for {seconds} s simulated ({:.3e} particle-steps/s)",
+        "time split: DEM {:.1} s, coupling {:.1} s ({:.1} % of DEM; freezing the gas {:.1} s, eps {:.1} s), gas {:.1} s; total {total:.1} s for {seconds} s simulated ({:.3e} particle-steps/s)",
         t.dem_s,
         t.coupling_s,
         100.0 * t.coupling_s / t.dem_s,
+        t.freeze_s,
+        t.void_fraction_s,
         t.gas_s,
         n as f64 * seconds / dem_dt / total
+    );
+    let g = c.gas.timing();
+    let ms = 1e3 / gas_steps as f64;
+    println!(
+        "gas per step: {:.2} ms (ghosts {:.2}, momentum {:.2}, assembly {:.2}, solve {:.2}, correction {:.2}, scalars {:.2}); {:.1} CG iterations per step (its last sub-step), {:.2} sub-steps per step",
+        t.gas_s * ms,
+        g.ghosts * ms,
+        g.momentum * ms,
+        g.assembly * ms,
+        g.solve * ms,
+        g.correction * ms,
+        g.scalars * ms,
+        iterations as f64 / gas_steps as f64,
+        substeps as f64 / gas_steps as f64
     );
     Ok(())
 }

@@ -22,7 +22,11 @@ pub enum DragUpdate {
     /// The law once per interval: each particle's coefficient `V k(slip)`
     /// at the interval's start, the force `V k (u_g - v)` then following
     /// its velocity every step (the slip's effect on `k` is frozen, as the
-    /// gas is).
+    /// gas is). Being linear in the velocity, the force is applied by the
+    /// DEM engine's own force pass ([`Dem::set_linear_external`], with the
+    /// velocity the contacts see) and its impulse recovered from the
+    /// engine's velocity integral at the interval's end: no pass over the
+    /// particles per DEM step.
     Frozen,
 }
 
@@ -58,6 +62,10 @@ pub struct Timing {
     pub dem_s: f64,
     /// Interpolation, forces, eps and sources.
     pub coupling_s: f64,
+    /// Of `coupling_s`: the gas frozen at the particles (interval start).
+    pub freeze_s: f64,
+    /// Of `coupling_s`: eps and the particles' cell weights (interval end).
+    pub void_fraction_s: f64,
     /// Gas steps.
     pub gas_s: f64,
 }
@@ -91,6 +99,8 @@ pub struct Coupling {
     impulse: Vec<Vector3<f64>>,
     velocity_sum: Vec<Vector3<f64>>,
     frozen: Vec<(f64, Vector3<f64>, Vector3<f64>, f64)>,
+    fused: bool,
+    steps_in_interval: usize,
     sink: [Vec<f64>; 3],
     particle_impulse: Vector3<f64>,
     timing: Timing,
@@ -150,6 +160,8 @@ impl Coupling {
             impulse: vec![Vector3::zeros(); n],
             velocity_sum: vec![Vector3::zeros(); n],
             frozen: Vec::with_capacity(n),
+            fused: false,
+            steps_in_interval: 0,
             sink: [Vec::new(), Vec::new(), Vec::new()],
             particle_impulse: Vector3::zeros(),
             timing: Timing::default(),
@@ -258,14 +270,62 @@ impl Coupling {
         self.impulse.resize(n, Vector3::zeros());
         self.velocity_sum.clear();
         self.velocity_sum.resize(n, Vector3::zeros());
-        self.timing.coupling_s += t0.elapsed().as_secs_f64();
+        self.steps_in_interval = 0;
+        // Frozen drag is linear in the particle's velocity over the
+        // interval, so the engine applies it in its own force pass; a
+        // coefficient the law refused (NaN) sends the interval to the
+        // per-step pass, which reports the law's error.
+        self.fused = self.cfg.drag_update == DragUpdate::Frozen
+            && self.frozen.par_iter().all(|f| f.3.is_finite());
+        if self.fused {
+            self.linear_gas_force();
+        }
+        self.dem.set_linear_external(self.fused);
+        let spent = t0.elapsed().as_secs_f64();
+        self.timing.coupling_s += spent;
+        self.timing.freeze_s += spent;
+    }
+
+    /// The frozen gas force of each particle as `F_0 - c v` for the
+    /// engine's linear external force: `c = V k` (Model A) or `V k / eps`
+    /// (Model B) the exchange coefficient, `F_0 = c u_g` plus the pressure
+    /// force (A) or buoyancy (B); the velocity integrals zeroed.
+    fn linear_gas_force(&mut self) {
+        let cfg = self.cfg;
+        let gc = self.gas.config();
+        let (rho, g) = (gc.density, gc.gravity);
+        let p = &mut self.dem.particles;
+        let r = &p.radius;
+        let frozen = &self.frozen;
+        p.external_force
+            .par_iter_mut()
+            .zip(p.external_damping.par_iter_mut())
+            .zip(p.velocity_integral.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((f0, c), vi))| {
+                let (eps, gp, u, k) = frozen[i];
+                let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
+                let (coef, rest) = match cfg.model {
+                    ModelForm::A => (k, -gp * vol),
+                    ModelForm::B => (k / eps, -g * (vol * rho)),
+                };
+                *c = coef;
+                *f0 = u * coef + rest;
+                *vi = Vector3::zeros();
+            });
     }
 
     /// Stage 2, before each DEM step: each particle's gas force (drag with
     /// its present velocity against the frozen gas, and the pressure force
     /// or buoyancy) into its external force, and its exchange impulse over
-    /// the step into its accumulator.
+    /// the step into its accumulator. With frozen drag the engine does this
+    /// itself and the stage returns at once.
     pub fn gas_forces(&mut self) -> Result<(), CouplingError> {
+        if self.fused {
+            // The engine's linear external force does it (see
+            // `begin_interval`).
+            return Ok(());
+        }
         let t1 = Instant::now();
         let dt = self.dem.config().dt;
         let cfg = self.cfg;
@@ -312,6 +372,7 @@ impl Coupling {
         let t2 = Instant::now();
         self.dem.step()?;
         self.timing.dem_s += t2.elapsed().as_secs_f64();
+        self.steps_in_interval += 1;
         if self.dem.particles.len() != n {
             return Err(CouplingError::InvalidParameter {
                 name: "particle count",
@@ -336,7 +397,11 @@ impl Coupling {
     pub fn end_interval(&mut self) -> Result<(), CouplingError> {
         let t3 = Instant::now();
         let cfg = self.cfg;
+        if self.fused {
+            self.fused_impulses();
+        }
         let p = &self.dem.particles;
+        let tv = Instant::now();
         self.field = compute(
             cfg.void_fraction,
             self.gas.mesh(),
@@ -346,6 +411,7 @@ impl Coupling {
             &mut self.weights,
             &mut self.offsets,
         )?;
+        self.timing.void_fraction_s += tv.elapsed().as_secs_f64();
         let len = self.gas.mesh().len();
         for snk in &mut self.sink {
             snk.clear();
@@ -406,6 +472,24 @@ impl Coupling {
         self.gas.set_eps_next(&self.field.eps)?;
         self.timing.coupling_s += t3.elapsed().as_secs_f64();
         Ok(())
+    }
+
+    /// With the engine's linear external force: each particle's exchange
+    /// impulse `c (u_g T - sum v dt)` over the interval's `T` and its
+    /// velocity integral, as the per-step pass would have summed them.
+    fn fused_impulses(&mut self) {
+        let t = self.steps_in_interval as f64 * self.dem.config().dt;
+        let p = &self.dem.particles;
+        let (c, vint) = (&p.external_damping, &p.velocity_integral);
+        let frozen = &self.frozen;
+        self.impulse
+            .par_iter_mut()
+            .zip(self.velocity_sum.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (imp, vs))| {
+                *imp = (frozen[i].2 * t - vint[i]) * c[i];
+                *vs = vint[i];
+            });
     }
 
     /// Stage 5: the gas step with the new eps and the source; the

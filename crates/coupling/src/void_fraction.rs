@@ -20,6 +20,7 @@ use std::str::FromStr;
 
 use granflow_gas::Mesh;
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 use crate::error::CouplingError;
 
@@ -48,7 +49,41 @@ impl FromStr for VoidFraction {
     }
 }
 
+/// The lattice offsets of the sub-volume centres along each axis (in
+/// radii).
+const OFFSETS: [f64; 4] = [-0.75, -0.25, 0.25, 0.75];
+
+/// The 32 sub-volume centres of the unit sphere as indices into
+/// [`OFFSETS`] per axis, in the order of [`unit_points`] (z outermost).
+const POINTS: [[u8; 3]; 32] = unit_point_indices();
+
+const fn unit_point_indices() -> [[u8; 3]; 32] {
+    let mut out = [[0u8; 3]; 32];
+    let mut k = 0;
+    let mut z: i32 = 0;
+    while z < 4 {
+        let mut y: i32 = 0;
+        while y < 4 {
+            let mut x: i32 = 0;
+            while x < 4 {
+                // (2i - 3) / 4 is the offset of index i: inside the unit
+                // sphere when the sum of squares of 2i - 3 is below 16.
+                let (a, b, c) = (2 * x - 3, 2 * y - 3, 2 * z - 3);
+                if a * a + b * b + c * c < 16 {
+                    out[k] = [x as u8, y as u8, z as u8];
+                    k += 1;
+                }
+                x += 1;
+            }
+            y += 1;
+        }
+        z += 1;
+    }
+    out
+}
+
 /// The 32 sub-volume centres of the unit sphere.
+#[cfg(test)]
 fn unit_points() -> [Vector3<f64>; 32] {
     let mut out = [Vector3::zeros(); 32];
     let mut k = 0;
@@ -91,16 +126,34 @@ pub fn particle_cells(
             Some(0.0)
         }
         VoidFraction::Divided => {
+            // The cell coordinate of each lattice offset per axis (the
+            // point's cell is the combination: 12 floors instead of 96),
+            // as `Mesh::cell_at` computes it for the point `x + p r`.
+            let (lo, h, n) = (mesh.lo(), mesh.h(), mesh.n());
+            let mut at = [[None::<isize>; 4]; 3];
+            for a in 0..3 {
+                for (k, &o) in OFFSETS.iter().enumerate() {
+                    let f = ((x[a] + o * r - lo[a]) / h[a]).floor();
+                    if f >= 0.0 && f < n[a] as f64 {
+                        at[a][k] = Some(f as isize);
+                    }
+                }
+            }
             let start = out.len();
             let mut moved = 0.0;
-            for p in unit_points() {
-                let c = mesh
-                    .cell_at(&(x + p * r))
-                    .filter(|&c| !mesh.is_solid(c))
-                    .unwrap_or_else(|| {
-                        moved += 1.0 / 32.0;
-                        home
-                    });
+            for ix in POINTS {
+                let cell = match (
+                    at[0][ix[0] as usize],
+                    at[1][ix[1] as usize],
+                    at[2][ix[2] as usize],
+                ) {
+                    (Some(i), Some(j), Some(k)) => Some(mesh.idx(i, j, k)),
+                    _ => None,
+                };
+                let c = cell.filter(|&c| !mesh.is_solid(c)).unwrap_or_else(|| {
+                    moved += 1.0 / 32.0;
+                    home
+                });
                 match out[start..].iter_mut().find(|e| e.0 == c as u32) {
                     Some(e) => e.1 += 1.0 / 32.0,
                     None => out.push((c as u32, 1.0 / 32.0)),
@@ -159,6 +212,10 @@ pub struct VoidFractionField {
     pub min_eps_unclamped: f64,
 }
 
+/// One block of particles' cells: the flat weights, each particle's end in
+/// them, and each particle's redistributed fraction.
+type Block = (Vec<(u32, f64)>, Vec<u32>, Vec<f64>);
+
 /// Weights of every particle (flat, with offsets) and the field.
 pub(crate) fn compute(
     method: VoidFraction,
@@ -174,19 +231,43 @@ pub(crate) fn compute(
     offsets.push(0);
     let mut solid = vec![0.0; mesh.len()];
     let mut redistributed = 0.0;
-    for (i, (x, &r)) in positions.iter().zip(radii).enumerate() {
-        let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-        let start = weights.len();
-        let moved =
-            particle_cells(method, mesh, x, r, weights).ok_or(CouplingError::OutsideMesh {
-                index: i,
-                position: [x.x, x.y, x.z],
-            })?;
-        redistributed += moved * v;
-        for &(c, w) in &weights[start..] {
-            solid[c as usize] += w * v;
+    // Each particle's cells in parallel, in blocks that keep the flat
+    // list's order; then the volumes summed into the cells in particle
+    // order (the same sums, in the same order, for any thread count).
+    const BLOCK: usize = 1024;
+    let blocks: Vec<Result<Block, usize>> = positions
+        .par_chunks(BLOCK)
+        .zip(radii.par_chunks(BLOCK))
+        .enumerate()
+        .map(|(b, (xs, rs))| {
+            let mut w = Vec::with_capacity(8 * xs.len());
+            let mut ends = Vec::with_capacity(xs.len());
+            let mut moved = Vec::with_capacity(xs.len());
+            for (k, (x, &r)) in xs.iter().zip(rs).enumerate() {
+                moved.push(particle_cells(method, mesh, x, r, &mut w).ok_or(b * BLOCK + k)?);
+                ends.push(w.len() as u32);
+            }
+            Ok((w, ends, moved))
+        })
+        .collect();
+    for (b, block) in blocks.into_iter().enumerate() {
+        let (w, ends, moved) = block.map_err(|i| CouplingError::OutsideMesh {
+            index: i,
+            position: [positions[i].x, positions[i].y, positions[i].z],
+        })?;
+        let base = weights.len() as u32;
+        let mut start = 0;
+        for (k, (&end, m)) in ends.iter().zip(&moved).enumerate() {
+            let r = radii[b * BLOCK + k];
+            let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+            redistributed += m * v;
+            for &(c, wt) in &w[start..end as usize] {
+                solid[c as usize] += wt * v;
+            }
+            offsets.push(base + end);
+            start = end as usize;
         }
-        offsets.push(weights.len() as u32);
+        weights.extend_from_slice(&w);
     }
     let vc = mesh.cell_volume();
     let mut eps = vec![1.0; mesh.len()];
@@ -208,4 +289,68 @@ pub(crate) fn compute(
         redistributed_volume: redistributed,
         min_eps_unclamped: min_eps,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The sub-volume rule as written: each of the 32 points located with
+    /// `Mesh::cell_at`.
+    fn reference(mesh: &Mesh, x: &Vector3<f64>, r: f64, out: &mut Vec<(u32, f64)>) -> Option<f64> {
+        let (home, displaced) = home_cell(mesh, x)?;
+        if displaced {
+            out.push((home as u32, 1.0));
+            return Some(1.0);
+        }
+        let mut moved = 0.0;
+        for p in unit_points() {
+            let c = mesh
+                .cell_at(&(x + p * r))
+                .filter(|&c| !mesh.is_solid(c))
+                .unwrap_or_else(|| {
+                    moved += 1.0 / 32.0;
+                    home
+                });
+            match out.iter_mut().find(|e| e.0 == c as u32) {
+                Some(e) => e.1 += 1.0 / 32.0,
+                None => out.push((c as u32, 1.0 / 32.0)),
+            }
+        }
+        Some(moved)
+    }
+
+    #[test]
+    fn the_point_table_is_the_lattice_inside_the_sphere() {
+        for (ix, p) in POINTS.iter().zip(unit_points()) {
+            let q = Vector3::new(
+                OFFSETS[ix[0] as usize],
+                OFFSETS[ix[1] as usize],
+                OFFSETS[ix[2] as usize],
+            );
+            assert_eq!(q, p);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// The per-axis lookup gives the cells, weights and order of the
+        /// point-by-point rule exactly, anywhere (inside, across faces and
+        /// edges, partly outside the mesh, cells down to 0.6 radii).
+        #[test]
+        fn divided_cells_match_the_point_by_point_rule(
+            x in -0.002..0.026f64, y in -0.002..0.026f64, z in -0.002..0.050f64,
+            r in 0.5e-3..5e-3f64,
+        ) {
+            let mesh = Mesh::new(Vector3::zeros(), Vector3::new(0.024, 0.024, 0.048), [4, 4, 8]).unwrap();
+            let p = Vector3::new(x, y, z);
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            let fa = particle_cells(VoidFraction::Divided, &mesh, &p, r, &mut a);
+            let fb = reference(&mesh, &p, r, &mut b);
+            prop_assert_eq!(fa, fb);
+            prop_assert_eq!(a, b);
+        }
+    }
 }

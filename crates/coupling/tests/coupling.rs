@@ -274,6 +274,12 @@ fn memory_resorts_inside_an_interval_keep_each_particle_its_gas() {
     // Particles with a re-sort at every pair-list rebuild (a tiny
     // skin rebuilds every step): the run must match the one that never
     // re-sorts, particle by particle (by id), to round-off.
+    for update in [DragUpdate::EveryStep, DragUpdate::Frozen] {
+        resorts_keep_gas(update);
+    }
+}
+
+fn resorts_keep_gas(update: DragUpdate) {
     let run = |sort_every: u32| {
         // 4 particles alone (eps ~1) pushed first, above a touching cluster of
         // 8 in one cell (eps there 0.6): the first re-sort moves the cluster
@@ -312,7 +318,11 @@ fn memory_resorts_inside_an_interval_keep_each_particle_its_gas() {
             c,
         )
         .unwrap();
-        let mut cp = Coupling::new(d, gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+        let cf = CouplingConfig {
+            drag_update: update,
+            ..cfg(50, VoidFraction::Divided)
+        };
+        let mut cp = Coupling::new(d, gas(1e-4), cf).unwrap();
         for _ in 0..6 {
             let r = cp.step().unwrap();
             let m = (r.particle_impulse + r.gas_impulse).norm() / r.particle_impulse.norm();
@@ -370,5 +380,88 @@ fn particles_removed_by_the_engine_are_an_error_not_a_panic() {
             }
         ),
         "{e}"
+    );
+}
+
+#[test]
+fn frozen_drag_in_the_engine_pass_gives_the_gas_what_the_particle_got() {
+    // One particle falling alone through rising air, Model B, frozen drag
+    // applied by the engine's linear external force. What the particle
+    // received from the drag (the intervals' exchange impulses) plus
+    // gravity and buoyancy over the run must be its momentum change, to
+    // round-off: velocity Verlet gives each force evaluation `dt` in two
+    // half kicks, so the run's `v_end - v_0` is `sum F_k dt` corrected by
+    // the first and last half kicks (`h (F_0 - F_K)`, both known).
+    let mut g = gas(1e-4);
+    let mut gc = *g.config();
+    gc.model = ModelForm::B;
+    g = Gas::new(g.mesh().clone(), g.boundaries().clone(), gc).unwrap();
+    let mut d = dem(one(Vector3::new(0.012, 0.012, 0.03)), 2e-6);
+    let v0 = Vector3::new(0.2, 0.0, -3.0);
+    d.particles.velocity[0] = v0;
+    let (m, vol) = (
+        d.particles.mass[0],
+        4.0 / 3.0 * std::f64::consts::PI * R.powi(3),
+    );
+    let f_start = d.particles.force[0];
+    let cf = CouplingConfig {
+        model: ModelForm::B,
+        drag_update: DragUpdate::Frozen,
+        ..cfg(50, VoidFraction::Divided)
+    };
+    let mut c = Coupling::new(d, g, cf).unwrap();
+    let (rho, grav) = (c.gas.config().density, c.gas.config().gravity);
+    let intervals = 20;
+    let mut exchange = Vector3::zeros();
+    for _ in 0..intervals {
+        let r = c.step().unwrap();
+        // Exact bookkeeping: the gas got minus what the particle got.
+        let mis = (r.particle_impulse + r.gas_impulse).norm() / r.particle_impulse.norm();
+        assert!(mis < 1e-12, "mismatch {mis}");
+        exchange += r.particle_impulse;
+    }
+    assert!(c.dem.linear_external());
+    let h = 1e-6;
+    let t = intervals as f64 * 50.0 * 2e-6;
+    let p = &c.dem.particles;
+    let received = exchange + (grav * m - grav * (vol * rho)) * t;
+    let change = (p.velocity[0] - v0) * m - h * f_start + h * p.force[0];
+    let err = (received - change).norm() / received.norm();
+    // Round-off of 1,000 steps' sums (each ~1e-16 relative).
+    assert!(
+        err < 1e-11,
+        "momentum error {err}: {received:?} vs {change:?}"
+    );
+    // The drag acted: thrown down at 3 m/s into rising air, the slip of
+    // about 3.5 m/s gives about a tenth of the weight.
+    assert!(exchange.norm() > 0.05 * (m * 9.81 * t), "{exchange:?}");
+}
+
+#[test]
+fn frozen_drag_in_the_engine_pass_matches_the_per_step_pass() {
+    // The same fall with the drag coefficient frozen and applied by the
+    // engine (velocity predicted to the full step) and with the law every
+    // step (velocity at the step's start). They differ by the slip's
+    // effect on k over an interval and by the half step between the two
+    // velocities: measured 2.4e-6 of the speed after 20 intervals; the bar
+    // 1e-4 is well above that and well below the drag's share of the
+    // motion (a few per cent).
+    let run = |update: DragUpdate| {
+        let d = dem(one(Vector3::new(0.012, 0.012, 0.03)), 2e-6);
+        let cf = CouplingConfig {
+            drag_update: update,
+            ..cfg(50, VoidFraction::Divided)
+        };
+        let mut c = Coupling::new(d, gas(1e-4), cf).unwrap();
+        for _ in 0..20 {
+            c.step().unwrap();
+        }
+        c.dem.particles.velocity[0]
+    };
+    let (a, b) = (run(DragUpdate::EveryStep), run(DragUpdate::Frozen));
+    let d = (a - b).norm() / a.norm();
+    assert!(
+        d < 1e-4 && d > 0.0,
+        "relative difference {d}: {a:?} vs {b:?}"
     );
 }

@@ -12,7 +12,9 @@
 //!    `granflow-contact`'s verification: second order in the damping), one
 //!    result per pair and per particle-wall contact, computed in parallel;
 //! 4. per particle, in a fixed order: gravity + external + wall + pair
-//!    forces; the second half kick.
+//!    forces (with [`Dem::set_linear_external`] on, the external force's
+//!    linear part `-c v` at the predicted velocity too, and `v dt` summed
+//!    for the caller's impulse); the second half kick.
 
 use granflow_contact::{
     ContactForce, ContactHistory, ContactKinematics, ContactModel, Kernel, KernelVisitor, Material,
@@ -173,6 +175,7 @@ pub struct Dem {
     tri_cand: Vec<u32>,
     x_wall: Vec<Vector3<f64>>,
     wall_lists_stale: bool,
+    linear_external: bool,
     v_pred: Vec<Vector3<f64>>,
     w_pred: Vec<Vector3<f64>>,
     stats: Stats,
@@ -262,6 +265,7 @@ impl Dem {
             tri_cand: Vec::new(),
             x_wall: Vec::new(),
             wall_lists_stale: true,
+            linear_external: false,
             v_pred: vec![Vector3::zeros(); n],
             w_pred: vec![Vector3::zeros(); n],
             stats: Stats::default(),
@@ -419,6 +423,20 @@ impl Dem {
         dem.time = state.time;
         dem.last_order = None;
         Ok(dem)
+    }
+
+    /// Switch the linear external force on or off: on, each force
+    /// evaluation adds `-c v` ([`Particles::external_damping`]) to the
+    /// external force and sums `v dt` into
+    /// [`Particles::velocity_integral`]; off (the default), neither (the
+    /// step is then the plain one, bit for bit).
+    pub fn set_linear_external(&mut self, on: bool) {
+        self.linear_external = on;
+    }
+
+    /// Whether the linear external force is on.
+    pub fn linear_external(&self) -> bool {
+        self.linear_external
     }
 
     /// Counters.
@@ -1068,15 +1086,27 @@ impl KernelVisitor for Forces<'_> {
         // Accumulate in a fixed order.
         let g = d.cfg.gravity;
         let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
+        let linear = d.linear_external;
+        let vp = &d.v_pred;
         let pm = &mut d.particles;
-        let (force, torque) = (&mut pm.force, &mut pm.torque);
-        let (mass, ef, et) = (&pm.mass, &pm.external_force, &pm.external_torque);
+        let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
+        let (mass, ef, et, damping) = (
+            &pm.mass,
+            &pm.external_force,
+            &pm.external_torque,
+            &pm.external_damping,
+        );
         force
             .par_iter_mut()
             .zip(torque.par_iter_mut())
+            .zip(vint.par_iter_mut())
             .enumerate()
-            .for_each(|(i, (f, t))| {
+            .for_each(|(i, ((f, t), vi))| {
                 let mut fs = g * mass[i] + ef[i] + wall_out[i].0;
+                if linear {
+                    fs -= vp[i] * damping[i];
+                    *vi += vp[i] * dt;
+                }
                 let mut ts = et[i] + wall_out[i].1;
                 for &(k, is_a) in &inc[inc_start[i] as usize..inc_start[i + 1] as usize] {
                     let (pf, ta, tb) = pair_out[k as usize];

@@ -27,6 +27,18 @@ pub struct Particles {
     pub external_force: Vec<Vector3<f64>>,
     /// External torque added by a caller each step (N m).
     pub external_torque: Vec<Vector3<f64>>,
+    /// Linear damping `c` of the external force (kg/s): with
+    /// [`crate::Dem::set_linear_external`] on, each force evaluation adds
+    /// `-c v`, `v` the velocity the contacts see (predicted to the full
+    /// step), so that a force linear in the velocity (a frozen drag
+    /// coefficient, Stokes drag) follows the particle inside the engine's
+    /// own pass instead of a caller's pass per step.
+    pub external_damping: Vec<f64>,
+    /// With [`crate::Dem::set_linear_external`] on: the sum of `v dt` over
+    /// the force evaluations since a caller last zeroed it (m), `v` as for
+    /// [`Particles::external_damping`]; the impulse of the linear force
+    /// over those evaluations is `F_0 T - c` times this.
+    pub velocity_integral: Vec<Vector3<f64>>,
     /// Radii (m).
     pub radius: Vec<f64>,
     /// Masses (kg).
@@ -81,6 +93,8 @@ impl Particles {
         self.torque.push(Vector3::zeros());
         self.external_force.push(Vector3::zeros());
         self.external_torque.push(Vector3::zeros());
+        self.external_damping.push(0.0);
+        self.velocity_integral.push(Vector3::zeros());
         self.radius.push(r);
         self.mass.push(m);
         self.inertia.push(0.4 * m * r * r);
@@ -168,6 +182,8 @@ impl Particles {
         pick(&mut self.torque, order);
         pick(&mut self.external_force, order);
         pick(&mut self.external_torque, order);
+        pick(&mut self.external_damping, order);
+        pick(&mut self.velocity_integral, order);
         pick(&mut self.radius, order);
         pick(&mut self.mass, order);
         pick(&mut self.inertia, order);

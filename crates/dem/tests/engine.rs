@@ -304,3 +304,76 @@ fn bad_starts_and_blow_ups_say_what_they_are() {
     assert!(e.to_string().contains("Rayleigh"), "{e}");
     assert!(dem.check_time_step(1.0).is_err());
 }
+
+/// What [`relax`] returns.
+struct Relaxed {
+    /// `|sum F_k dt - m (v_K - v_0) - h (F_K - F_0)| / |m (v_K - v_0)|`.
+    closure: f64,
+    velocity: Vector3<f64>,
+    mass: f64,
+    damping: f64,
+}
+
+/// One free particle under the linear external force `c (u - v)` (a Stokes
+/// drag towards `u`) from rest, `steps` of `dt`.
+fn relax(dt: f64, steps: usize, on: bool) -> Relaxed {
+    let mut p = Particles::new();
+    p.push(Vector3::zeros(), 1.5e-3, 1500.0).unwrap();
+    let m = p.mass[0];
+    // Relaxation time 2 ms: c dt / m = 1e-3 at the paper's step.
+    let k = m / 2e-3;
+    let u = Vector3::new(0.0, 0.0, 1.0);
+    p.external_force[0] = u * k;
+    p.external_damping[0] = k;
+    let mut c = cfg();
+    c.dt = dt;
+    // The start's evaluation sees the constant part (at rest, all of it).
+    let mut dem = Dem::new(p, WallSet::new(), model(), c).unwrap();
+    let f_start = dem.particles.force[0];
+    dem.set_linear_external(on);
+    dem.run(steps).unwrap();
+    let p = &dem.particles;
+    // sum_k F_k dt with F_k = k (u - v_k): k u T - k (sum v_k dt).
+    let impulse = u * (k * steps as f64 * dt) - p.velocity_integral[0] * k;
+    // Velocity Verlet gives each evaluation dt in two half kicks:
+    // m (v_K - v_0) = sum F_k dt - h F_K + h F_0.
+    let change = p.velocity[0] * m + 0.5 * dt * (p.force[0] - f_start);
+    Relaxed {
+        closure: (impulse - change).norm() / change.norm(),
+        velocity: p.velocity[0],
+        mass: m,
+        damping: k,
+    }
+}
+
+#[test]
+fn linear_external_force_relaxes_as_the_exponential_and_its_impulse_closes() {
+    // v(t) = u (1 - exp(-t / tau)) from rest, tau = 2 ms, over 3 tau.
+    let exact = 1.0 - (-3.0f64).exp();
+    let mut errors = Vec::new();
+    for (dt, steps) in [(4e-6, 1500), (2e-6, 3000)] {
+        let r = relax(dt, steps, true);
+        // The impulse identity holds to round-off of a few thousand sums.
+        assert!(r.closure < 1e-12, "impulse closure {}", r.closure);
+        errors.push((r.velocity.z - exact).abs() / exact);
+    }
+    // Second order: halving the step quarters the error (the force seen
+    // with the velocity predicted to the full step); at the paper's step
+    // it is far below the drag law's own uncertainty (measured 2.6e-7
+    // and 6.6e-8 at 4 and 2 us, order 2.00).
+    let order = (errors[0] / errors[1]).log2();
+    assert!(errors[1] < 1e-6, "errors {errors:?}");
+    assert!(
+        (order - 2.0).abs() < 0.2,
+        "order {order}, errors {errors:?}"
+    );
+    // Off (the default), the damping column is ignored: the particle
+    // accelerates under the constant part alone.
+    let r = relax(2e-6, 3000, false);
+    let free = r.damping / r.mass * 3000.0 * 2e-6;
+    assert!(
+        (r.velocity.z - free).abs() < 1e-12 * free,
+        "{} vs {free}",
+        r.velocity.z
+    );
+}

@@ -162,8 +162,10 @@ impl Level {
         self.g_bc.iter().any(|&g| g > 0.0)
     }
 
-    /// `(A p)_c` for one cell at coordinates `x`.
-    #[inline]
+    /// `(A p)_c` for one cell at coordinates `x` (inlined into the sweeps:
+    /// called out of line it took 18 % of a one-thread gas step in a
+    /// profile).
+    #[inline(always)]
     fn row(&self, p: &[f64], c: usize, x: [usize; 3]) -> f64 {
         if !self.active[c] {
             return p[c];
@@ -195,11 +197,14 @@ impl Level {
     pub fn apply(&self, p: &[f64], y: &mut [f64]) {
         let plane = self.plane();
         let n0 = self.n[0];
-        y.par_chunks_mut(plane).enumerate().for_each(|(k, ys)| {
-            for (o, yv) in ys.iter_mut().enumerate() {
-                *yv = self.row(p, k * plane + o, [o % n0, o / n0, k]);
-            }
-        });
+        y.par_chunks_mut(plane)
+            .with_min_len(planes_per_job(plane))
+            .enumerate()
+            .for_each(|(k, ys)| {
+                for (o, yv) in ys.iter_mut().enumerate() {
+                    *yv = self.row(p, k * plane + o, [o % n0, o / n0, k]);
+                }
+            });
     }
 
     /// One Gauss-Seidel pass over the cells of one colour (`(i+j+k) % 2`),
@@ -212,25 +217,29 @@ impl Level {
         // copied back (only those cells are touched in either pass).
         {
             let p_ro: &[f64] = p;
-            tmp.par_chunks_mut(plane).enumerate().for_each(|(k, ts)| {
-                for j in 0..n[1] {
-                    let first = (colour + j + k) % 2;
-                    for i in (first..n[0]).step_by(2) {
-                        let o = i + n[0] * j;
-                        let c = k * plane + o;
-                        if !self.active[c] {
-                            ts[o] = p_ro[c];
-                            continue;
+            tmp.par_chunks_mut(plane)
+                .with_min_len(planes_per_job(plane))
+                .enumerate()
+                .for_each(|(k, ts)| {
+                    for j in 0..n[1] {
+                        let first = (colour + j + k) % 2;
+                        for i in (first..n[0]).step_by(2) {
+                            let o = i + n[0] * j;
+                            let c = k * plane + o;
+                            if !self.active[c] {
+                                ts[o] = p_ro[c];
+                                continue;
+                            }
+                            // p_c = (b + sum G p_nb) / diag
+                            let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
+                            ts[o] = r / self.diag[c];
                         }
-                        // p_c = (b + sum G p_nb) / diag
-                        let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
-                        ts[o] = r / self.diag[c];
                     }
-                }
-            });
+                });
         }
         p.par_chunks_mut(plane)
             .zip(tmp.par_chunks(plane))
+            .with_min_len(planes_per_job(plane))
             .enumerate()
             .for_each(|(k, (ps, ts))| {
                 for j in 0..n[1] {
@@ -330,16 +339,34 @@ impl Level {
         let cs = [1, cn[0], cn[0] * cn[1]];
         let plane = self.plane();
         let n0 = self.n[0];
-        x.par_chunks_mut(plane).enumerate().for_each(|(k, xs)| {
-            for (o, xv) in xs.iter_mut().enumerate() {
-                let c = k * plane + o;
-                if self.active[c] {
-                    let (i, j) = (o % n0, o / n0);
-                    *xv += e[i / 2 * cs[0] + j / 2 * cs[1] + k / 2 * cs[2]];
+        x.par_chunks_mut(plane)
+            .with_min_len(planes_per_job(plane))
+            .enumerate()
+            .for_each(|(k, xs)| {
+                for (o, xv) in xs.iter_mut().enumerate() {
+                    let c = k * plane + o;
+                    if self.active[c] {
+                        let (i, j) = (o % n0, o / n0);
+                        *xv += e[i / 2 * cs[0] + j / 2 * cs[1] + k / 2 * cs[2]];
+                    }
                 }
-            }
-        });
+            });
     }
+}
+
+/// The fewest cells a parallel job of the solver takes: a pass over a few
+/// thousand cells takes a few microseconds, about what handing a rayon job
+/// to another thread costs, so the coarse levels of the V-cycle (2,025
+/// and 325 cells in the 16,200-cell bubbling bed) run on the calling
+/// thread. With the inlined `row`, `gas_bed_timing` on 16,200 cells went
+/// from 11.7-13.8 to 9.1-10.1 ms per gas step on one thread; on two
+/// threads it was unchanged within this machine's noise.
+const CELLS_PER_JOB: usize = 4096;
+
+/// The fewest z-planes of `plane` cells one parallel job takes (a level
+/// smaller than that runs on the calling thread).
+fn planes_per_job(plane: usize) -> usize {
+    CELLS_PER_JOB.div_ceil(plane.max(1))
 }
 
 /// Sum in a fixed order (per z-plane, then the planes in order).
@@ -347,6 +374,7 @@ fn dot(a: &[f64], b: &[f64], plane: usize) -> f64 {
     let parts: Vec<f64> = a
         .par_chunks(plane)
         .zip(b.par_chunks(plane))
+        .with_min_len(planes_per_job(plane))
         .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum())
         .collect();
     parts.iter().sum()
@@ -512,6 +540,7 @@ impl PressureSolver {
                     .par_iter_mut()
                     .zip(self.r.par_iter())
                     .zip(d.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
                     .for_each(|((z, r), d)| *z = r / d);
             }
             Preconditioner::Multigrid => {
@@ -569,10 +598,12 @@ impl PressureSolver {
                 let alpha = rz / dq;
                 x.par_iter_mut()
                     .zip(self.d.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
                     .for_each(|(x, d)| *x += alpha * d);
                 self.r
                     .par_iter_mut()
                     .zip(self.q.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
                     .for_each(|(r, q)| *r -= alpha * q);
                 rnorm = dot(&self.r, &self.r, plane).sqrt();
                 if rnorm <= target {
@@ -588,6 +619,7 @@ impl PressureSolver {
                 self.d
                     .par_iter_mut()
                     .zip(self.z.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
                     .for_each(|(d, z)| *d = z + beta * *d);
             }
         }
