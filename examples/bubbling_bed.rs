@@ -6,8 +6,9 @@
 //! pressure drop over the weight every 0.1 s, and at the end the time split
 //! between DEM, coupling and gas.
 //!
-//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [every-step|frozen] [PTOL]`
-//! (how often the drag law is evaluated; the pressure solve's relative
+//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [frozen|every-step] [PTOL]`
+//! (how often the drag law is evaluated, frozen by default as in the
+//! scenes; the pressure solve's relative
 //! tolerance, 1e-8 by default, its absolute one a tenth of it in 1/s).
 //! The end also gives the gas step's split by stage and its mean CG
 //! iterations and sub-steps.
@@ -27,8 +28,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let seconds: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2.0);
     let drag_update = match args.get(3).map(|s| s.as_str()) {
-        Some("frozen") => granflow_coupling::DragUpdate::Frozen,
-        _ => granflow_coupling::DragUpdate::EveryStep,
+        Some("every-step") => granflow_coupling::DragUpdate::EveryStep,
+        None | Some("frozen") => granflow_coupling::DragUpdate::Frozen,
+        Some(other) => {
+            return Err(format!("drag update {other:?}: expected every-step or frozen").into());
+        }
     };
     let ptol: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1e-8);
     let (r, rho_p) = (1.5e-3, 1500.0);
