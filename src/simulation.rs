@@ -197,6 +197,13 @@ impl Engine {
             Engine::Coupled(c) => Some(&c.gas),
         }
     }
+    /// The gas, if coupled, mutable (to change its solver's settings).
+    pub fn gas_mut(&mut self) -> Option<&mut Gas> {
+        match self {
+            Engine::Dem(_) => None,
+            Engine::Coupled(c) => Some(&mut c.gas),
+        }
+    }
 }
 
 /// The coupled state of a granulator run.

@@ -68,6 +68,7 @@
 #![warn(missing_docs)]
 
 pub mod boundary;
+mod coarse;
 pub mod error;
 pub mod mesh;
 pub mod pressure;

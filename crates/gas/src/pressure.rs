@@ -9,12 +9,18 @@
 //! coarse face, halved along a coarsened axis (the path doubles), restriction
 //! by summation, piecewise-constant prolongation (the transpose), red-black
 //! Gauss-Seidel smoothing (red then black before, black then red after, so
-//! the preconditioner is symmetric), a dense Cholesky solve on the coarsest level (64 cells at most; 20 sweeps if
-//! it is not definite). Every
+//! the preconditioner is symmetric), and an exact solve of the coarsest level
+//! (at most [`PressureSolver::direct_cells`] cells) by a sparse Cholesky
+//! factor from faer (`coarse.rs`; 20 sweeps where it is not definite). Every
 //! loop is parallel over z-planes and every reduction is summed in plane
 //! order, so the result is bit-identical for any thread count.
 
 use rayon::prelude::*;
+
+use crate::coarse::CoarseFactor;
+
+/// The default [`PressureSolver::direct_cells`].
+pub const DIRECT_CELLS: usize = 64;
 
 /// Which preconditioner the CG uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -41,8 +47,8 @@ pub struct Level {
     /// Whether a cell is solved for (blocked cells are not).
     pub active: Vec<bool>,
     diag: Vec<f64>,
-    /// Conductance of the link to the - neighbour, per axis (from `g`).
-    gm: [Vec<f64>; 3],
+    /// `1 / diag` (the smoother multiplies).
+    inv_diag: Vec<f64>,
 }
 
 impl Level {
@@ -56,11 +62,11 @@ impl Level {
             g_bc: vec![0.0; len],
             active: vec![true; len],
             diag: vec![1.0; len],
-            gm: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
+            inv_diag: vec![1.0; len],
         }
     }
 
-    fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.n[0] * self.n[1] * self.n[2]
     }
 
@@ -116,12 +122,12 @@ impl Level {
     }
 
     #[inline]
-    fn up(&self, c: usize, a: usize) -> Option<usize> {
+    pub(crate) fn up(&self, c: usize, a: usize) -> Option<usize> {
         self.up_at(c, a, self.coord(c, a))
     }
 
     #[inline]
-    fn down(&self, c: usize, a: usize) -> Option<usize> {
+    pub(crate) fn down(&self, c: usize, a: usize) -> Option<usize> {
         self.down_at(c, a, self.coord(c, a))
     }
 
@@ -144,16 +150,13 @@ impl Level {
             // An open cell with no links (an enclosed pocket) is decoupled.
             *d = if s > 0.0 { s } else { 1.0 };
         }
+        self.inv_diag = diag.iter().map(|d| 1.0 / d).collect();
         self.diag = diag;
-        for a in 0..3 {
-            let mut gm = vec![0.0; len];
-            for (c, v) in gm.iter_mut().enumerate() {
-                if let Some(m) = self.down(c, a) {
-                    *v = self.g[a][m];
-                }
-            }
-            self.gm[a] = gm;
-        }
+    }
+
+    /// The diagonal of cell `c`'s row (1 for a closed cell or a pocket).
+    pub(crate) fn diagonal(&self, c: usize) -> f64 {
+        self.diag[c]
     }
 
     /// Whether some cell is tied to a fixed pressure (else the operator is
@@ -178,17 +181,45 @@ impl Level {
             // (the same sums in the same order as the general path).
             let (s1, s2) = (n[0], n[0] * n[1]);
             let mut s = self.g_bc[c] * pc;
-            s += self.g[0][c] * (pc - p[c + 1]) + self.gm[0][c] * (pc - p[c - 1]);
-            s += self.g[1][c] * (pc - p[c + s1]) + self.gm[1][c] * (pc - p[c - s1]);
-            s += self.g[2][c] * (pc - p[c + s2]) + self.gm[2][c] * (pc - p[c - s2]);
+            s += self.g[0][c] * (pc - p[c + 1]) + self.g[0][c - 1] * (pc - p[c - 1]);
+            s += self.g[1][c] * (pc - p[c + s1]) + self.g[1][c - s1] * (pc - p[c - s1]);
+            s += self.g[2][c] * (pc - p[c + s2]) + self.g[2][c - s2] * (pc - p[c - s2]);
             return s;
         }
         let mut s = self.g_bc[c] * pc;
         for a in 0..3 {
             // A missing neighbour has zero conductance: any index will do.
             let up = self.up_at(c, a, x[a]).unwrap_or(c);
-            let dn = self.down_at(c, a, x[a]).unwrap_or(c);
-            s += self.g[a][c] * (pc - p[up]) + self.gm[a][c] * (pc - p[dn]);
+            let (dn, gm) = self
+                .down_at(c, a, x[a])
+                .map_or((c, 0.0), |m| (m, self.g[a][m]));
+            s += self.g[a][c] * (pc - p[up]) + gm * (pc - p[dn]);
+        }
+        s
+    }
+
+    /// `sum_f G_f p_nb` over the links of active cell `c` at coordinates
+    /// `x`: what the neighbours contribute to the row (the smoother's
+    /// update is `(b_c + this) / diag_c`).
+    #[inline(always)]
+    fn neighbour_sum(&self, p: &[f64], c: usize, x: [usize; 3]) -> f64 {
+        let n = self.n;
+        if x[0] > 0 && x[0] + 1 < n[0] && x[1] > 0 && x[1] + 1 < n[1] && x[2] > 0 && x[2] + 1 < n[2]
+        {
+            let (s1, s2) = (n[0], n[0] * n[1]);
+            return self.g[0][c] * p[c + 1]
+                + self.g[0][c - 1] * p[c - 1]
+                + (self.g[1][c] * p[c + s1] + self.g[1][c - s1] * p[c - s1])
+                + (self.g[2][c] * p[c + s2] + self.g[2][c - s2] * p[c - s2]);
+        }
+        let mut s = 0.0;
+        for a in 0..3 {
+            if let Some(u) = self.up_at(c, a, x[a]) {
+                s += self.g[a][c] * p[u];
+            }
+            if let Some(m) = self.down_at(c, a, x[a]) {
+                s += self.g[a][m] * p[m];
+            }
         }
         s
     }
@@ -231,8 +262,8 @@ impl Level {
                                 continue;
                             }
                             // p_c = (b + sum G p_nb) / diag
-                            let r = b[c] - self.row(p_ro, c, [i, j, k]) + self.diag[c] * p_ro[c];
-                            ts[o] = r / self.diag[c];
+                            let r = b[c] + self.neighbour_sum(p_ro, c, [i, j, k]);
+                            ts[o] = r * self.inv_diag[c];
                         }
                     }
                 });
@@ -250,38 +281,6 @@ impl Level {
                     }
                 }
             });
-    }
-
-    /// The Cholesky factor of the level as a dense matrix (for the coarsest
-    /// level, at most a few hundred cells). A singular operator (no fixed
-    /// pressure) is made definite by adding `alpha 1 1^T` over the active
-    /// cells, which leaves the solution of a zero-mean right-hand side the
-    /// zero-mean solution.
-    fn dense_cholesky(&self) -> Option<nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>> {
-        let n = self.len();
-        if n > 512 {
-            return None;
-        }
-        let mut a = nalgebra::DMatrix::<f64>::zeros(n, n);
-        let mut e = vec![0.0; n];
-        for j in 0..n {
-            e[j] = 1.0;
-            for i in 0..n {
-                a[(i, j)] = self.row(&e, i, self.coords(i));
-            }
-            e[j] = 0.0;
-        }
-        if !self.has_dirichlet() {
-            let active: Vec<usize> = (0..n).filter(|&c| self.active[c]).collect();
-            let alpha = active.iter().map(|&c| self.diag[c]).sum::<f64>()
-                / (active.len().max(1) as f64).powi(2);
-            for &i in &active {
-                for &j in &active {
-                    a[(i, j)] += alpha;
-                }
-            }
-        }
-        nalgebra::linalg::Cholesky::new(a)
     }
 
     /// The next coarser level, or `None` if no axis can be coarsened.
@@ -323,15 +322,30 @@ impl Level {
         Some(lv)
     }
 
-    fn restrict(&self, r: &[f64], coarse: &Level, out: &mut [f64]) {
-        out.iter_mut().for_each(|v| *v = 0.0);
+    /// The residual `b - A x` summed into the cells of `coarse` (each
+    /// coarse cell the sum over its fine cells, in the fine cells' order),
+    /// in parallel over the coarse z-planes: one pass, with no fine
+    /// residual array.
+    fn restrict_residual(&self, x: &[f64], b: &[f64], coarse: &Level, out: &mut [f64]) {
         let cn = coarse.n;
-        let cs = [1, cn[0], cn[0] * cn[1]];
-        let (n0, n1) = (self.n[0], self.n[1]);
-        for (c, &v) in r.iter().enumerate() {
-            let (i, j, k) = (c % n0, (c / n0) % n1, c / (n0 * n1));
-            out[i / 2 * cs[0] + j / 2 * cs[1] + k / 2 * cs[2]] += v;
-        }
+        let (n0, n1, n2) = (self.n[0], self.n[1], self.n[2]);
+        let plane = self.plane();
+        out.par_chunks_mut(coarse.plane())
+            .with_min_len(planes_per_job(2 * plane))
+            .enumerate()
+            .for_each(|(kc, os)| {
+                os.iter_mut().for_each(|v| *v = 0.0);
+                for k in (2 * kc)..(2 * kc + 2).min(n2) {
+                    for j in 0..n1 {
+                        let row_start = k * plane + j * n0;
+                        let coarse_row = &mut os[j / 2 * cn[0]..];
+                        for i in 0..n0 {
+                            let c = row_start + i;
+                            coarse_row[i / 2] += b[c] - self.row(x, c, [i, j, k]);
+                        }
+                    }
+                }
+            });
     }
 
     fn prolong_add(&self, e: &[f64], coarse: &Level, x: &mut [f64]) {
@@ -413,7 +427,7 @@ pub struct SolveReport {
 #[derive(Debug, Clone)]
 pub struct PressureSolver {
     levels: Vec<Level>,
-    coarse: Option<nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>>,
+    coarse: Option<CoarseFactor>,
     work: Vec<[Vec<f64>; 3]>,
     r: Vec<f64>,
     z: Vec<f64>,
@@ -430,6 +444,10 @@ pub struct PressureSolver {
     /// Red-black Gauss-Seidel sweeps before and after the coarse
     /// correction on each level of the V-cycle.
     pub sweeps: usize,
+    /// The hierarchy coarsens while a level has more cells than this; the
+    /// coarsest level is solved exactly by a sparse Cholesky factor.
+    /// Takes effect at the next [`PressureSolver::rebuild_hierarchy`].
+    pub direct_cells: usize,
 }
 
 impl PressureSolver {
@@ -448,6 +466,7 @@ impl PressureSolver {
             absolute_tolerance: 0.0,
             max_iterations: 500,
             sweeps: 2,
+            direct_cells: DIRECT_CELLS,
         };
         s.rebuild_hierarchy();
         s
@@ -463,13 +482,14 @@ impl PressureSolver {
     pub fn rebuild_hierarchy(&mut self) {
         self.levels.truncate(1);
         self.levels[0].finish();
-        while self.levels.last().expect("a level").len() > 64 {
+        while self.levels.last().expect("a level").len() > self.direct_cells.max(1) {
             match self.levels.last().expect("a level").coarsen() {
                 Some(c) => self.levels.push(c),
                 None => break,
             }
         }
-        self.coarse = self.levels.last().and_then(|l| l.dense_cholesky());
+        let previous = self.coarse.take();
+        self.coarse = CoarseFactor::new(self.levels.last().expect("a level"), previous);
         self.work = self
             .levels
             .iter()
@@ -487,6 +507,17 @@ impl PressureSolver {
         self.levels.len()
     }
 
+    /// Cells of each level, finest first.
+    pub fn level_cells(&self) -> Vec<usize> {
+        self.levels.iter().map(Level::len).collect()
+    }
+
+    /// The unknowns and the lower-triangle non-zeros of the coarsest
+    /// level's factor (`None` when the smoother stands in for it).
+    pub fn direct_size(&self) -> Option<(usize, usize)> {
+        self.coarse.as_ref().map(|f| (f.unknowns(), f.nonzeros()))
+    }
+
     fn vcycle(&mut self, level: usize) {
         // work[level] = [x, b, tmp]
         let last = level + 1 == self.levels.len();
@@ -495,9 +526,8 @@ impl PressureSolver {
         let lv = &self.levels[level];
         x.iter_mut().for_each(|v| *v = 0.0);
         if last {
-            if let Some(ch) = &self.coarse {
-                let sol = ch.solve(&nalgebra::DVector::from_column_slice(b));
-                x.copy_from_slice(sol.as_slice());
+            if let Some(factor) = &mut self.coarse {
+                factor.solve(lv, b, x);
                 return;
             }
             for _ in 0..10 {
@@ -514,13 +544,8 @@ impl PressureSolver {
             lv.colour_sweep(x, b, tmp, 0);
             lv.colour_sweep(x, b, tmp, 1);
         }
-        // residual into tmp
-        lv.apply(x, tmp);
-        tmp.iter_mut()
-            .zip(b.iter())
-            .for_each(|(t, bv)| *t = bv - *t);
         let coarse = &self.levels[level + 1];
-        lv.restrict(tmp, coarse, &mut right[0][1]);
+        lv.restrict_residual(x, b, coarse, &mut right[0][1]);
         self.vcycle(level + 1);
         let (left, right) = self.work.split_at_mut(level + 1);
         let [x, b, tmp] = &mut left[level];

@@ -394,6 +394,18 @@ proptest! {
         let d = xm.iter().zip(&xj).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
         let scale = xm.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         prop_assert!(d < 1e-9 * scale, "{} of {}", d, scale);
+        // With the whole operator factored (one level, solved exactly), the
+        // preconditioner is the inverse: CG stops after one iteration (two
+        // allowed for round-off) at the same answer.
+        s.preconditioner = Preconditioner::Multigrid;
+        s.direct_cells = len;
+        s.rebuild_hierarchy();
+        prop_assert_eq!(s.depth(), 1);
+        let mut xd = vec![0.0; len];
+        let r = s.solve(&b, &mut xd);
+        prop_assert!(r.converged && r.iterations <= 2, "{:?}", r);
+        let d = xm.iter().zip(&xd).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        prop_assert!(d < 1e-9 * scale, "{} of {}", d, scale);
     }
 }
 

@@ -148,6 +148,8 @@ pub struct GasTiming {
     pub correction: f64,
     /// Scalars and the new field's ghosts.
     pub scalars: f64,
+    /// CG iterations of the pressure solves (a count, not seconds).
+    pub pressure_iterations: u64,
 }
 
 /// The evolving state of a [`Gas`] (see [`Gas::state`]).
@@ -599,6 +601,7 @@ impl Gas {
             lap(&mut self.timing.assembly);
             let report = self.solve_pressure()?;
             lap(&mut self.timing.solve);
+            self.timing.pressure_iterations += report.iterations as u64;
             self.correct_velocity();
             let resid = self.continuity_residual(&eps, &eps_next)?;
             lap(&mut self.timing.correction);
