@@ -7,6 +7,11 @@ MDBOOK_VERSION=0.5.4
 if ! command -v mdbook >/dev/null || [ "$(mdbook --version)" != "mdbook v$MDBOOK_VERSION" ]; then
   cargo install mdbook --version "$MDBOOK_VERSION" --locked --no-default-features --features search
 fi
+# The equations are rendered at build time (KaTeX in an embedded JS engine).
+KATEX_VERSION=0.10.0
+if ! command -v mdbook-katex >/dev/null || [ "$(mdbook-katex --version)" != "mdbook-katex $KATEX_VERSION" ]; then
+  cargo install mdbook-katex --version "$KATEX_VERSION" --locked
+fi
 gen=book/src/generated
 mkdir -p "$gen"
 cargo build --release --workspace --bins --examples
@@ -43,4 +48,7 @@ done
 target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs.md"
 mdbook build book
+# Every chapter loaded in headless Chromium: no raw TeX may be left in what
+# a reader sees (skipped, and said, where Chromium is not installed).
+python3 book/check_math.py book/book
 echo "book: book/book/index.html"
