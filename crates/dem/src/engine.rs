@@ -1004,7 +1004,9 @@ impl KernelVisitor for Forces<'_> {
             .par_iter_mut()
             .zip(d.wall_hist.par_iter_mut())
             .enumerate()
-            .map(|(i, (out, wh))| {
+            // One touch buffer per worker, reused: no allocation per
+            // particle and step.
+            .map_init(Vec::<Touch>::new, |ts, (i, (out, wh))| {
                 // Most particles are far from every wall: nothing to do.
                 if wall_start[i] == wall_start[i + 1] && wh.is_empty() {
                     *out = (Vector3::zeros(), Vector3::zeros());
@@ -1029,7 +1031,6 @@ impl KernelVisitor for Forces<'_> {
                     &buf[..n_old]
                 };
                 wh.clear();
-                let mut ts: Vec<Touch> = Vec::new();
                 let pair = PairProperties {
                     r_eff: r,
                     m_eff: p.mass[i],
@@ -1052,11 +1053,11 @@ impl KernelVisitor for Forces<'_> {
                     // impulse (the damping of the half step before first
                     // overlap), not only when overlapping.
                     if moving {
-                        wall.touches(&p.position[i], r + 25.0 * dt, &mut ts);
+                        wall.touches(&p.position[i], r + 25.0 * dt, ts);
                     } else {
-                        wall.touches_among(&p.position[i], r + 25.0 * dt, tris, &mut ts);
+                        wall.touches_among(&p.position[i], r + 25.0 * dt, tris, ts);
                     }
-                    for touch in &ts {
+                    for touch in ts.iter() {
                         let overlap = r - touch.distance;
                         let mut hist = old
                             .iter()
