@@ -484,10 +484,12 @@ fn settled(opts: &Options) -> Vec<Quantity> {
             .param("particles", n)
             .param("cylinder_diameter_m", d)
             .param("bed_height_m", top)
+            .param("height_over_diameter", top / d)
             .param("core_samples", total),
-        // Janssen: a bed of H/D ~ 0.3 hangs at most a few % of its weight on
-        // the wall (full mobilisation, K = 0.5, mu_w = 0.1: 3 %): base force
-        // within 5 % of the weight.
+        // Janssen: a bed this shallow (H/D about 0.45, reported above) hangs
+        // at most a few % of its weight on the wall (full mobilisation,
+        // K = 0.5, mu_w = 0.1: about 4 %): base force within 5 % of the
+        // weight.
         Quantity::new(
             C,
             "base_force_over_weight",
