@@ -556,7 +556,7 @@ impl Simulation {
         if coupled {
             self.ramp_inlet()?;
             let t = Instant::now();
-            self.freeze_gas();
+            self.freeze_gas()?;
             self.timers.gas_at_particles += t.elapsed().as_secs_f64();
         }
         for _ in 0..interval {
@@ -622,8 +622,18 @@ impl Simulation {
             .map_err(|e| SceneError::physics("gas inlet ramp", e))
     }
 
-    fn freeze_gas(&mut self) {
+    fn freeze_gas(&mut self) -> Result<(), SceneError> {
+        // With heat on, the drag law sees each cell's own density and
+        // viscosity (from the gas temperature and humidity; the gas solver
+        // keeps its constant density).
+        if let (Some(h), Engine::Coupled(c)) = (&self.heat, &mut self.engine) {
+            let gc = c.gas.config();
+            let props = h.drag_properties(&c.gas, (gc.density, gc.viscosity))?;
+            c.set_cell_properties(Some(props))
+                .map_err(|e| SceneError::physics("coupling", e))?;
+        }
         self.coupling().begin_interval();
+        Ok(())
     }
 
     fn gas_forces(&mut self) -> Result<(), SceneError> {

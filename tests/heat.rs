@@ -98,6 +98,42 @@ fn films_dry_the_gas_humidifies_and_cools() {
         t_min < t_in - 1e-3,
         "the gas did not cool: {t_min} vs inlet {t_in}"
     );
+    // The drag law sees each cell's own moist air: the ideal-gas density
+    // p (1 + Y) / (R_da T (1 + 1.607858 Y)) (R_da = 287.042 J/(kg K), the
+    // ASHRAE constants; 1e-6 allows the psychrometrics' own rounding of
+    // the same formula), and each particle its cells' weighted values,
+    // not the configuration's dry-air constant.
+    let gc = g.config();
+    let props = h
+        .drag_properties(g, (gc.density, gc.viscosity))
+        .expect("properties");
+    let p_atm = s.scene.gas.pressure;
+    for &c in cells {
+        let (t, y) = (g.scalars[kt].values[c] + 273.15, g.scalars[ky].values[c]);
+        let ideal = p_atm * (1.0 + y) / (287.042 * t * (1.0 + 1.607858 * y));
+        assert!(
+            (props.density[c] - ideal).abs() < 1e-6 * ideal,
+            "cell {c}: {} vs {ideal}",
+            props.density[c]
+        );
+    }
+    let (lo, hi) = cells.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &c| {
+        (lo.min(props.density[c]), hi.max(props.density[c]))
+    });
+    let granflow::simulation::Engine::Coupled(cp) = &s.engine else {
+        panic!("coupled")
+    };
+    // (The particles' values are from the last interval's start, one gas
+    // step before the cells' above: a step moves the gas by well under
+    // 0.3 K here, 0.1 % in density.)
+    for i in 0..cp.dem.particles.len() {
+        let (rho, mu) = cp.drag_properties(i);
+        assert!(
+            rho >= lo * (1.0 - 1e-3) && rho <= hi * (1.0 + 1e-3),
+            "{rho}"
+        );
+        assert!(rho != gc.density && mu > 0.0);
+    }
     // The particles started at 40 C in 75 C air: they warm, and none goes
     // above the air or below the suspension's 20 C.
     let tp = h.mean_temperature();

@@ -9,8 +9,10 @@
 //!   brings `heat.humidity` at `gas.temperature`, the nozzle its own air.
 //!   The gas enthalpy per kg is `c_h theta + h_0 Y` with a constant humid
 //!   heat `c_h` (moist air at the inlet state) and `h_0 = h_fg(T_0)`; the
-//!   gas density is constant (the projection's, dry air at
-//!   `gas.temperature`). The walls are adiabatic, or with
+//!   gas density of the flow and the balances is constant (the
+//!   projection's, dry air at `gas.temperature`), while the drag law sees
+//!   each cell's own moist-air density and viscosity
+//!   ([`Heat::drag_properties`], given to the coupling every interval). The walls are adiabatic, or with
 //!   `heat.wall_coefficient` exchange `h A (T_w - T)` with the gas of the
 //!   cells beside them (blocked cells, thin walls, wall sides of the mesh).
 //! - Particles: each carries a film (the psychro crate's [`WetParticle`]);
@@ -40,6 +42,7 @@
 mod persist;
 pub mod records;
 
+use granflow_coupling::CellProperties;
 use granflow_gas::{Gas, ScalarBudget};
 use granflow_psychro::film::{self, FilmParams, GasSources, Surroundings, Suspension, T_REF};
 use granflow_psychro::{
@@ -285,6 +288,50 @@ impl Heat {
         self.totals.particles_0 = self.particle_enthalpy();
         self.totals.vapour_0 = self.gas_vapour(gas);
         self.totals.gas_0 = self.gas_enthalpy(gas);
+    }
+
+    /// The gas density and viscosity of every interior cell at its own
+    /// temperature and humidity (ideal moist air; the moist-air viscosity
+    /// of the transfer coefficients), for the drag law; the other cells
+    /// (ghosts) keep `fallback` (the gas configuration's density and
+    /// viscosity).
+    pub fn drag_properties(
+        &self,
+        gas: &Gas,
+        fallback: (f64, f64),
+    ) -> Result<CellProperties, SceneError> {
+        let len = gas.mesh().len();
+        let mut out = CellProperties {
+            density: vec![fallback.0; len],
+            viscosity: vec![fallback.1; len],
+        };
+        let Some((kt, ky)) = self.indices else {
+            return Ok(out);
+        };
+        let air = Psychrometrics::with_curve(self.pressure, self.curve)
+            .map_err(|e| SceneError::physics("heat", e))?;
+        let (th, y) = (&gas.scalars[kt].values, &gas.scalars[ky].values);
+        let values = gas
+            .cells()
+            .par_iter()
+            .map(|&c| {
+                let (t, w) = (th[c] + T_REF, y[c].max(0.0));
+                let props = || -> Result<(f64, f64), granflow_psychro::PsychroError> {
+                    Ok((air.density(t, w)?, properties::moist_air_viscosity(t, w)?))
+                };
+                props().map_err(|e| {
+                    SceneError::physics(
+                        "gas properties for the drag",
+                        format!("cell {c} at {t:.2} K, Y {w:.5}: {e}"),
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        for (&c, (rho, mu)) in gas.cells().iter().zip(values) {
+            out.density[c] = rho;
+            out.viscosity[c] = mu;
+        }
+        Ok(out)
     }
 
     /// Water in the films (kg).

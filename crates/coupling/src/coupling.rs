@@ -70,6 +70,30 @@ pub struct Timing {
     pub gas_s: f64,
 }
 
+/// The gas density and viscosity per mesh cell for the drag law (see
+/// [`Coupling::set_cell_properties`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CellProperties {
+    /// Density per cell (kg/m3).
+    pub density: Vec<f64>,
+    /// Dynamic viscosity per cell (Pa s).
+    pub viscosity: Vec<f64>,
+}
+
+/// The gas at one particle, frozen at the interval's start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FrozenGas {
+    eps: f64,
+    pressure_gradient: Vector3<f64>,
+    velocity: Vector3<f64>,
+    /// `V k` of the drag law at the start's slip (NaN: refused by the law;
+    /// 0 when not frozen).
+    k: f64,
+    /// What the drag law sees.
+    density: f64,
+    viscosity: f64,
+}
+
 /// What one interval exchanged.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IntervalReport {
@@ -98,7 +122,8 @@ pub struct Coupling {
     field: VoidFractionField,
     impulse: Vec<Vector3<f64>>,
     velocity_sum: Vec<Vector3<f64>>,
-    frozen: Vec<(f64, Vector3<f64>, Vector3<f64>, f64)>,
+    frozen: Vec<FrozenGas>,
+    cell_properties: Option<CellProperties>,
     fused: bool,
     steps_in_interval: usize,
     sink: [Vec<f64>; 3],
@@ -160,6 +185,7 @@ impl Coupling {
             impulse: vec![Vector3::zeros(); n],
             velocity_sum: vec![Vector3::zeros(); n],
             frozen: Vec::with_capacity(n),
+            cell_properties: None,
             fused: false,
             steps_in_interval: 0,
             sink: [Vec::new(), Vec::new(), Vec::new()],
@@ -181,8 +207,53 @@ impl Coupling {
     /// The gas fraction and gas velocity frozen at particle `i` (memory
     /// order) for the present interval (see [`Coupling::begin_interval`]).
     pub fn frozen_gas(&self, i: usize) -> (f64, Vector3<f64>) {
-        let (e, _, u, _) = self.frozen[i];
-        (e, u)
+        let f = &self.frozen[i];
+        (f.eps, f.velocity)
+    }
+
+    /// The gas density (kg/m3) and viscosity (Pa s) the drag law sees at
+    /// particle `i` (memory order) in the present interval: the cells'
+    /// values with the particle's eps weights where
+    /// [`Coupling::set_cell_properties`] gave them, else the gas
+    /// configuration's.
+    pub fn drag_properties(&self, i: usize) -> (f64, f64) {
+        let f = &self.frozen[i];
+        (f.density, f.viscosity)
+    }
+
+    /// The gas density and viscosity per mesh cell for the drag law from
+    /// the next interval on (a gas whose temperature and humidity vary:
+    /// the heat model gives them). The gas solver keeps its constant
+    /// density (the projection's); buoyancy and the pressure force stay
+    /// consistent with it. `None` returns to the configuration's values.
+    pub fn set_cell_properties(
+        &mut self,
+        properties: Option<CellProperties>,
+    ) -> Result<(), CouplingError> {
+        if let Some(cp) = &properties {
+            let len = self.gas.mesh().len();
+            for (name, v) in [
+                ("cell density", &cp.density),
+                ("cell viscosity", &cp.viscosity),
+            ] {
+                if v.len() != len {
+                    return Err(CouplingError::InvalidParameter {
+                        name,
+                        value: v.len() as f64,
+                        expected: "one value per mesh cell",
+                    });
+                }
+                if let Some(&bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+                    return Err(CouplingError::InvalidParameter {
+                        name,
+                        value: bad,
+                        expected: "finite and positive",
+                    });
+                }
+            }
+        }
+        self.cell_properties = properties;
+        Ok(())
     }
 
     /// The configuration.
@@ -244,7 +315,8 @@ impl Coupling {
         let (x0, v0, r) = (&p.position, &p.velocity, &p.radius);
         let frozen_drag = self.cfg.drag_update == DragUpdate::Frozen || self.cfg.implicit_drag;
         let drag = self.cfg.drag;
-        let (rho, mu) = (gas.config().density, gas.config().viscosity);
+        let (rho0, mu0) = (gas.config().density, gas.config().viscosity);
+        let props = self.cell_properties.as_ref();
         self.frozen.clear();
         self.frozen.par_extend((0..n).into_par_iter().map(|i| {
             let cells = &w[off[i] as usize..off[i + 1] as usize];
@@ -254,6 +326,14 @@ impl Coupling {
                 e += f * gas.eps()[c as usize];
                 gp += f * gas.pressure_gradient(c as usize);
             }
+            let (rho, mu) = props.map_or((rho0, mu0), |cp| {
+                cells.iter().fold((0.0, 0.0), |(r, m), &(c, f)| {
+                    (
+                        r + f * cp.density[c as usize],
+                        m + f * cp.viscosity[c as usize],
+                    )
+                })
+            });
             let u = gas.velocity_at(&x0[i]);
             // The frozen coefficient V k(slip at the start); NaN marks a
             // state the law refuses, reported at the first step.
@@ -264,7 +344,14 @@ impl Coupling {
             } else {
                 0.0
             };
-            (e, gp, u, k)
+            FrozenGas {
+                eps: e,
+                pressure_gradient: gp,
+                velocity: u,
+                k,
+                density: rho,
+                viscosity: mu,
+            }
         }));
         self.impulse.clear();
         self.impulse.resize(n, Vector3::zeros());
@@ -276,7 +363,7 @@ impl Coupling {
         // coefficient the law refused (NaN) sends the interval to the
         // per-step pass, which reports the law's error.
         self.fused = self.cfg.drag_update == DragUpdate::Frozen
-            && self.frozen.par_iter().all(|f| f.3.is_finite());
+            && self.frozen.par_iter().all(|f| f.k.is_finite());
         if self.fused {
             self.linear_gas_force();
         }
@@ -303,7 +390,13 @@ impl Coupling {
             .zip(p.velocity_integral.par_iter_mut())
             .enumerate()
             .for_each(|(i, ((f0, c), vi))| {
-                let (eps, gp, u, k) = frozen[i];
+                let FrozenGas {
+                    eps,
+                    pressure_gradient: gp,
+                    velocity: u,
+                    k,
+                    ..
+                } = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
                 let (coef, rest) = match cfg.model {
                     ModelForm::A => (k, -gp * vol),
@@ -330,7 +423,7 @@ impl Coupling {
         let dt = self.dem.config().dt;
         let cfg = self.cfg;
         let gc = self.gas.config();
-        let (rho, mu, g) = (gc.density, gc.viscosity, gc.gravity);
+        let (rho_gas, g) = (gc.density, gc.gravity);
         let p = &mut self.dem.particles;
         let (v, r) = (&p.velocity, &p.radius);
         let ext = &mut p.external_force;
@@ -341,7 +434,14 @@ impl Coupling {
             .enumerate()
             .try_for_each(|(i, ((e, imp), vs))| -> Result<(), CouplingError> {
                 *vs += v[i] * dt;
-                let (eps, gp, u, k) = frozen[i];
+                let FrozenGas {
+                    eps,
+                    pressure_gradient: gp,
+                    velocity: u,
+                    k,
+                    density: rho,
+                    viscosity: mu,
+                } = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
                 let drag = match cfg.drag_update {
                     DragUpdate::EveryStep => {
@@ -354,7 +454,10 @@ impl Coupling {
                 };
                 let (exchange, total) = match cfg.model {
                     ModelForm::A => (drag, drag - gp * vol),
-                    ModelForm::B => (drag / eps, model_b_particle_force(&drag, eps, vol, rho, &g)),
+                    ModelForm::B => (
+                        drag / eps,
+                        model_b_particle_force(&drag, eps, vol, rho_gas, &g),
+                    ),
                 };
                 *e = total;
                 *imp += exchange * dt;
@@ -430,7 +533,7 @@ impl Coupling {
             // at the start, v_i its mean velocity over the interval).
             self.gas.drag.iter_mut().for_each(|k| *k = 0.0);
             for i in 0..p.len() {
-                let (eps, _, _, k) = self.frozen[i];
+                let FrozenGas { eps, k, .. } = self.frozen[i];
                 let c = if k.is_finite() {
                     match cfg.model {
                         ModelForm::A => k,
@@ -487,7 +590,7 @@ impl Coupling {
             .zip(self.velocity_sum.par_iter_mut())
             .enumerate()
             .for_each(|(i, (imp, vs))| {
-                *imp = (frozen[i].2 * t - vint[i]) * c[i];
+                *imp = (frozen[i].velocity * t - vint[i]) * c[i];
                 *vs = vint[i];
             });
     }

@@ -79,6 +79,6 @@ pub mod coupling;
 pub mod error;
 pub mod void_fraction;
 
-pub use coupling::{Coupling, CouplingConfig, DragUpdate, IntervalReport, Timing};
+pub use coupling::{CellProperties, Coupling, CouplingConfig, DragUpdate, IntervalReport, Timing};
 pub use error::CouplingError;
 pub use void_fraction::{VoidFraction, VoidFractionField};

@@ -465,3 +465,86 @@ fn frozen_drag_in_the_engine_pass_matches_the_per_step_pass() {
         "relative difference {d}: {a:?} vs {b:?}"
     );
 }
+
+/// Cell properties for the drag: uniform values equal to another gas's
+/// configuration give that gas's frozen drag coefficient (to 1e-14: the
+/// particle's cell weights sum to one only to rounding, a few ulps over its
+/// 8 cells, and the law's powers carry that through); the law sees them;
+/// bad arrays are refused with their name.
+#[test]
+fn cell_properties_reach_the_drag_law() {
+    let x = Vector3::new(0.012, 0.012, 0.03);
+    let frozen_c = |gas: Gas, props: Option<(f64, f64)>| {
+        let d = dem(one(x), 2e-6);
+        let cf = CouplingConfig {
+            drag_update: DragUpdate::Frozen,
+            ..cfg(50, VoidFraction::Divided)
+        };
+        let mut c = Coupling::new(d, gas, cf).unwrap();
+        // A slip for the law to act on.
+        c.dem.particles.velocity[0] = Vector3::new(0.0, 0.0, -0.7);
+        if let Some((rho, mu)) = props {
+            let len = c.gas.mesh().len();
+            c.set_cell_properties(Some(CellProperties {
+                density: vec![rho; len],
+                viscosity: vec![mu; len],
+            }))
+            .unwrap();
+        }
+        c.begin_interval();
+        (c.dem.particles.external_damping[0], c.drag_properties(0))
+    };
+    let (rho2, mu2) = (1.1, 1.9e-5);
+    let mut other = gas(1e-4);
+    {
+        // The same mesh and boundaries with another gas's properties.
+        let mesh = other.mesh().clone();
+        let mut gc = *other.config();
+        gc.density = rho2;
+        gc.viscosity = mu2;
+        let bc = [
+            Boundary::Slip,
+            Boundary::Slip,
+            Boundary::Slip,
+            Boundary::Slip,
+            Boundary::inlet_uniform(
+                &mesh,
+                Side {
+                    axis: 2,
+                    high: false,
+                },
+                0.5,
+            ),
+            Boundary::Outlet { pressure: 0.0 },
+        ];
+        other = Gas::new(mesh, bc, gc).unwrap();
+    }
+    let (c_cells, seen) = frozen_c(gas(1e-4), Some((rho2, mu2)));
+    let (c_other, _) = frozen_c(other, None);
+    let (c_base, base) = frozen_c(gas(1e-4), None);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+    assert!(close(c_cells, c_other), "{c_cells} vs {c_other}");
+    assert!(close(seen.0, rho2) && close(seen.1, mu2), "{seen:?}");
+    // 8 % denser and 8 % less viscous: a different coefficient.
+    assert!(
+        (c_cells - c_base).abs() > 1e-3 * c_base,
+        "{c_cells} vs {c_base}"
+    );
+    let g = GasConfig::air_75c(1e-4);
+    assert_eq!(base, (g.density, g.viscosity));
+
+    let d = dem(one(x), 2e-6);
+    let mut c = Coupling::new(d, gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    let len = c.gas.mesh().len();
+    let bad = [
+        (vec![1.0; len - 1], vec![2e-5; len], "cell density"),
+        (vec![1.0; len], vec![-2e-5; len], "cell viscosity"),
+        (vec![f64::NAN; len], vec![2e-5; len], "cell density"),
+    ];
+    for (density, viscosity, name) in bad {
+        let e = c
+            .set_cell_properties(Some(CellProperties { density, viscosity }))
+            .unwrap_err();
+        assert!(e.to_string().contains(name), "{e}");
+    }
+}
