@@ -1,0 +1,214 @@
+//! The force evaluation of a step: velocities predicted to the full step,
+//! then, monomorphised on the contact kernel, the pair pass (one result per
+//! pair), the wall pass (per particle, histories matched by wall and
+//! feature), and the per-particle sum in a fixed order.
+
+use super::*;
+
+impl Dem {
+    /// Forces and torques at the present positions, seen with the
+    /// velocities predicted to the full step from the last force.
+    pub(super) fn evaluate_forces(&mut self) {
+        let h = 0.5 * self.cfg.dt;
+        let rotation = self.cfg.rotation;
+        {
+            let p = &self.particles;
+            self.v_pred
+                .par_iter_mut()
+                .zip(self.w_pred.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (vp, wp))| {
+                    *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
+                    *wp = if rotation {
+                        p.omega[i] + p.torque[i] * (h / p.inertia[i])
+                    } else {
+                        p.omega[i]
+                    };
+                });
+        }
+        let model = self.model;
+        model.dispatch(Forces { dem: self });
+    }
+}
+
+/// The force evaluation, monomorphised on the contact kernel.
+struct Forces<'a> {
+    dem: &'a mut Dem,
+}
+
+impl KernelVisitor for Forces<'_> {
+    type Output = ();
+    fn visit<N: NormalLaw, T: TangentialLaw, R: RollingLaw>(self, k: &Kernel<N, T, R>) {
+        let d = self.dem;
+        let t0 = std::time::Instant::now();
+        let dt = d.cfg.dt;
+        let p = &d.particles;
+        let (vp, wp) = (&d.v_pred, &d.w_pred);
+        let (e_pw, g_pw) = (d.e_pw, d.g_pw);
+        let motion = |i: usize| SphereMotion {
+            position: p.position[i],
+            velocity: vp[i],
+            omega: wp[i],
+            radius: p.radius[i],
+        };
+        // Pairs.
+        let (pairs, props) = (&d.pairs, &d.pair_prop);
+        let contacts: usize = d
+            .pair_out
+            .par_iter_mut()
+            .zip(d.hist.par_iter_mut())
+            .enumerate()
+            .map(|(n, (out, hist))| {
+                let (i, j) = (pairs[n].0 as usize, pairs[n].1 as usize);
+                // Fast path: apart by more than the half step the onset
+                // impulse looks ahead (a relative speed of up to 50 m/s).
+                let rsum = p.radius[i] + p.radius[j];
+                let ahead = rsum + 25.0 * dt;
+                if (p.position[i] - p.position[j]).norm_squared() > ahead * ahead {
+                    *hist = ContactHistory::default();
+                    *out = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+                    return 0;
+                }
+                let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
+                    Some(kin) => k.evaluate(&props[n], &kin, hist, dt),
+                    None => ContactForce::default(),
+                };
+                *out = (cf.force, cf.torque_a, cf.torque_b);
+                usize::from(cf.normal_force > 0.0)
+            })
+            .sum();
+        let t1 = std::time::Instant::now();
+        // Walls: per particle, histories matched by (wall, feature).
+        let walls = &d.walls;
+        let (wall_start, wall_cand) = (&d.wall_start, &d.wall_cand);
+        let (tri_start, tri_cand) = (&d.tri_start, &d.tri_cand);
+        let wall_contacts: usize = d
+            .wall_out
+            .par_iter_mut()
+            .zip(d.wall_hist.par_iter_mut())
+            .enumerate()
+            // One touch buffer per worker, reused: no allocation per
+            // particle and step.
+            .map_init(Vec::<Touch>::new, |ts, (i, (out, wh))| {
+                // Most particles are far from every wall: nothing to do.
+                if wall_start[i] == wall_start[i + 1] && wh.is_empty() {
+                    *out = (Vector3::zeros(), Vector3::zeros());
+                    return 0;
+                }
+                let r = p.radius[i];
+                let m = motion(i);
+                let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
+                // The last step's histories (a particle touches a few walls
+                // at most), then the same buffer refilled: no allocation once
+                // warm, and no copy for the many particles touching no wall.
+                // (The buffer is only initialised when there is history: a
+                // 448-byte fill per particle and step cost 14 % of a step.)
+                let n_old = wh.len().min(8);
+                let buf;
+                let old: &[(u32, u32, ContactHistory)] = if n_old == 0 {
+                    &[]
+                } else {
+                    let mut b = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                    b[..n_old].copy_from_slice(&wh[..n_old]);
+                    buf = b;
+                    &buf[..n_old]
+                };
+                wh.clear();
+                let pair = PairProperties {
+                    r_eff: r,
+                    m_eff: p.mass[i],
+                    e_eff: e_pw,
+                    g_eff: g_pw,
+                    radius_a: r,
+                    radius_b: 0.0,
+                    i_roll: 1.4 * p.mass[i] * r * r,
+                };
+                let mut touching = 0;
+                let (c0, c1) = (wall_start[i] as usize, wall_start[i + 1] as usize);
+                for slot in c0..c1 {
+                    let wi = wall_cand[slot] as usize;
+                    let wall = &walls.walls()[wi];
+                    let moving = wall.velocity != Vector3::zeros()
+                        || wall.angular_velocity != Vector3::zeros();
+                    let tris = &tri_cand[tri_start[slot] as usize..tri_start[slot + 1] as usize];
+                    ts.clear();
+                    // As for pairs: within the look-ahead of the onset
+                    // impulse (the damping of the half step before first
+                    // overlap), not only when overlapping.
+                    if moving {
+                        wall.touches(&p.position[i], r + 25.0 * dt, ts);
+                    } else {
+                        wall.touches_among(&p.position[i], r + 25.0 * dt, tris, ts);
+                    }
+                    for touch in ts.iter() {
+                        let overlap = r - touch.distance;
+                        let mut hist = old
+                            .iter()
+                            .find(|(w, fe, _)| *w == wi as u32 && *fe == touch.feature)
+                            .map(|x| x.2)
+                            .unwrap_or_default();
+                        let kin = ContactKinematics::sphere_wall(
+                            &m,
+                            touch.normal,
+                            overlap,
+                            wall.velocity_at(&touch.point),
+                        );
+                        let cf = k.evaluate(&pair, &kin, &mut hist, dt);
+                        f += cf.force;
+                        t += cf.torque_a;
+                        touching += usize::from(cf.normal_force > 0.0);
+                        if overlap > 0.0 {
+                            wh.push((wi as u32, touch.feature, hist));
+                        }
+                    }
+                }
+                *out = (f, t);
+                touching
+            })
+            .sum();
+        let t2 = std::time::Instant::now();
+        // Accumulate in a fixed order.
+        let g = d.cfg.gravity;
+        let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
+        let linear = d.linear_external;
+        let vp = &d.v_pred;
+        let pm = &mut d.particles;
+        let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
+        let (mass, ef, et, damping) = (
+            &pm.mass,
+            &pm.external_force,
+            &pm.external_torque,
+            &pm.external_damping,
+        );
+        force
+            .par_iter_mut()
+            .zip(torque.par_iter_mut())
+            .zip(vint.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((f, t), vi))| {
+                let mut fs = g * mass[i] + ef[i] + wall_out[i].0;
+                if linear {
+                    fs -= vp[i] * damping[i];
+                    *vi += vp[i] * dt;
+                }
+                let mut ts = et[i] + wall_out[i].1;
+                for &(k, is_a) in &inc[inc_start[i] as usize..inc_start[i + 1] as usize] {
+                    let (pf, ta, tb) = pair_out[k as usize];
+                    if is_a {
+                        fs += pf;
+                        ts += ta;
+                    } else {
+                        fs -= pf;
+                        ts += tb;
+                    }
+                }
+                *f = fs;
+                *t = ts;
+            });
+        d.timing.pairs += (t1 - t0).as_secs_f64();
+        d.timing.walls += (t2 - t1).as_secs_f64();
+        d.timing.sum += t2.elapsed().as_secs_f64();
+        d.stats.contacts = contacts;
+        d.stats.wall_contacts = wall_contacts;
+    }
+}

@@ -1,0 +1,155 @@
+//! The neighbour lists: the pair list from the cell grid with the
+//! histories carried over by pair, each particle's wall and triangle
+//! candidates, and the incidence lists of the force sum.
+
+use super::*;
+
+impl Dem {
+    pub(super) fn rebuild(&mut self) {
+        let p = &self.particles;
+        let new = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
+        // Carry histories over by pair (both lists are sorted).
+        let mut hist = vec![ContactHistory::default(); new.len()];
+        let mut k = 0;
+        for (m, pr) in new.iter().enumerate() {
+            while k < self.pairs.len() && self.pairs[k] < *pr {
+                k += 1;
+            }
+            if k < self.pairs.len() && self.pairs[k] == *pr {
+                hist[m] = self.hist[k];
+            }
+        }
+        self.install_pairs(new, hist);
+        self.x_build = self.particles.position.clone();
+        self.build_wall_candidates();
+        self.stats.rebuilds += 1;
+        self.stats.pairs = self.pairs.len();
+    }
+
+    /// Per particle, the walls (and a mesh's triangles) it can touch before
+    /// the next list build: those within `r + skin` plus the damping
+    /// look-ahead of where the list was made, and every moving wall, in
+    /// wall and triangle order. A particle's list is kept at a rebuild while
+    /// it is within half the skin of where its list was made (it moves at
+    /// most another half skin before the next rebuild: the list's full skin
+    /// covers both), and remade otherwise, or for all after a re-sort.
+    /// Candidates beyond reach give no contact, so any such superset finds
+    /// exactly the contacts of a loop over all walls, in the same order:
+    /// the wall cost per particle-step does not grow with the number of
+    /// walls or triangles, and results do not depend on when lists were
+    /// made (a restart remakes them all).
+    pub(super) fn build_wall_candidates(&mut self) {
+        let p = &self.particles;
+        let n = p.len();
+        let walls = self.walls.walls();
+        let skin = self.cfg.skin;
+        let reach_extra = skin + 25.0 * self.cfg.dt + 1e-9;
+        let all = self.wall_lists_stale || self.x_wall.len() != n || self.wall_start.len() != n + 1;
+        let keep = |i: usize| {
+            !all && (p.position[i] - self.x_wall[i]).norm_squared() <= 0.25 * skin * skin
+        };
+        // Per particle to remake: (wall, triangles of a mesh wall).
+        type Near = Vec<(u32, Vec<u32>)>;
+        let lists: Vec<Option<Near>> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                if keep(i) {
+                    return None;
+                }
+                let (x, r) = (&p.position[i], p.radius[i]);
+                let mut near: Near = Vec::new();
+                for (k, w) in walls.iter().enumerate() {
+                    let moving =
+                        w.velocity != Vector3::zeros() || w.angular_velocity != Vector3::zeros();
+                    let mut tris = Vec::new();
+                    // A moving wall is asked whole every step (a mesh moves
+                    // under the particle: no triangle list).
+                    if moving {
+                        near.push((k as u32, Vec::new()));
+                    } else if w.candidates(x, r + reach_extra, &mut tris) {
+                        near.push((k as u32, tris));
+                    }
+                }
+                Some(near)
+            })
+            .collect();
+        let (mut ws, mut wc, mut ts, mut tc) = (
+            Vec::with_capacity(n + 1),
+            Vec::with_capacity(self.wall_cand.len()),
+            Vec::with_capacity(self.tri_start.len()),
+            Vec::with_capacity(self.tri_cand.len()),
+        );
+        ws.push(0u32);
+        ts.push(0u32);
+        for (i, list) in lists.into_iter().enumerate() {
+            match list {
+                Some(near) => {
+                    for (w, tris) in near {
+                        wc.push(w);
+                        tc.extend_from_slice(&tris);
+                        ts.push(tc.len() as u32);
+                    }
+                    if i < self.x_wall.len() {
+                        self.x_wall[i] = p.position[i];
+                    }
+                }
+                None => {
+                    for slot in self.wall_start[i] as usize..self.wall_start[i + 1] as usize {
+                        wc.push(self.wall_cand[slot]);
+                        tc.extend_from_slice(
+                            &self.tri_cand
+                                [self.tri_start[slot] as usize..self.tri_start[slot + 1] as usize],
+                        );
+                        ts.push(tc.len() as u32);
+                    }
+                }
+            }
+            ws.push(wc.len() as u32);
+        }
+        if all {
+            self.x_wall = p.position.clone();
+        }
+        self.wall_start = ws;
+        self.wall_cand = wc;
+        self.tri_start = ts;
+        self.tri_cand = tc;
+        self.wall_lists_stale = false;
+    }
+
+    /// Make `new` (sorted, `i < j`) the pair list with its histories: the
+    /// incidence lists and per-pair properties that the force pass reads.
+    pub(super) fn install_pairs(&mut self, new: Vec<(u32, u32)>, hist: Vec<ContactHistory>) {
+        let p = &self.particles;
+        let n = p.len();
+        let mut count = vec![0u32; n + 1];
+        for &(i, j) in &new {
+            count[i as usize + 1] += 1;
+            count[j as usize + 1] += 1;
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        let mut fill = count.clone();
+        let mut inc = vec![(0u32, false); 2 * new.len()];
+        for (k, &(i, j)) in new.iter().enumerate() {
+            inc[fill[i as usize] as usize] = (k as u32, true);
+            fill[i as usize] += 1;
+            inc[fill[j as usize] as usize] = (k as u32, false);
+            fill[j as usize] += 1;
+        }
+        self.pair_out = vec![(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); new.len()];
+        // Effective properties per pair, once per build instead of every step.
+        let (e, g) = (self.e_pp, self.g_pp);
+        self.pair_prop = new
+            .par_iter()
+            .map(|&(i, j)| {
+                let (i, j) = (i as usize, j as usize);
+                pair_props(e, g, p.radius[i], p.radius[j], p.mass[i], p.mass[j])
+            })
+            .collect();
+        self.pairs = new;
+        self.hist = hist;
+        self.inc_start = count;
+        self.inc = inc;
+    }
+}
