@@ -1,0 +1,325 @@
+//! The pressure equation `sum_f G_f (p_c - p_nb) + G_bc p_c = b_c` on the
+//! open cells (a symmetric positive (semi-)definite 7-point operator whose
+//! face conductances `G_f` carry the gas fraction and the implicit drag), and
+//! its solvers: conjugate gradients preconditioned by a geometric multigrid
+//! V-cycle (the default) or by the diagonal (Jacobi), for the comparison.
+//!
+//! Multigrid: cell-centred, coarsening by 2 per axis (an axis of one cell
+//! is not coarsened), coarse conductances the sum of the fine ones across a
+//! coarse face, halved along a coarsened axis (the path doubles), restriction
+//! by summation, piecewise-constant prolongation (the transpose), red-black
+//! Gauss-Seidel smoothing (red then black before, black then red after, so
+//! the preconditioner is symmetric), and an exact solve of the coarsest level
+//! (at most [`PressureSolver::direct_cells`] cells) by a sparse Cholesky
+//! factor from faer (`coarse.rs`; 20 sweeps where it is not definite). Every
+//! loop is parallel over z-planes and every reduction is summed in plane
+//! order, so the result is bit-identical for any thread count.
+
+use rayon::prelude::*;
+
+use crate::coarse::CoarseFactor;
+
+mod level;
+pub use level::Level;
+
+/// The default [`PressureSolver::direct_cells`].
+pub const DIRECT_CELLS: usize = 64;
+
+/// Which preconditioner the CG uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Preconditioner {
+    /// Diagonal scaling.
+    Jacobi,
+    /// One multigrid V-cycle.
+    #[default]
+    Multigrid,
+}
+
+/// The fewest cells a parallel job of the solver takes: a pass over a few
+/// thousand cells takes a few microseconds, about what handing a rayon job
+/// to another thread costs, so the coarse levels of the V-cycle (2,025
+/// and 325 cells in the 16,200-cell bubbling bed) run on the calling
+/// thread. With the inlined `row`, `gas_bed_timing` on 16,200 cells went
+/// from 11.7-13.8 to 9.1-10.1 ms per gas step on one thread; on two
+/// threads it was unchanged within this machine's noise.
+const CELLS_PER_JOB: usize = 4096;
+
+/// The fewest z-planes of `plane` cells one parallel job takes (a level
+/// smaller than that runs on the calling thread).
+pub(crate) fn planes_per_job(plane: usize) -> usize {
+    CELLS_PER_JOB.div_ceil(plane.max(1))
+}
+
+/// Sum in a fixed order (per z-plane, then the planes in order).
+fn dot(a: &[f64], b: &[f64], plane: usize) -> f64 {
+    let parts: Vec<f64> = a
+        .par_chunks(plane)
+        .zip(b.par_chunks(plane))
+        .with_min_len(planes_per_job(plane))
+        .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum())
+        .collect();
+    parts.iter().sum()
+}
+
+/// Remove the mean over the active cells.
+fn remove_mean(v: &mut [f64], active: &[bool]) {
+    let (s, n) = v
+        .iter()
+        .zip(active)
+        .filter(|(_, a)| **a)
+        .fold((0.0, 0usize), |(s, n), (x, _)| (s + x, n + 1));
+    if n > 0 {
+        let m = s / n as f64;
+        v.iter_mut()
+            .zip(active)
+            .filter(|(_, a)| **a)
+            .for_each(|(x, _)| *x -= m);
+    }
+}
+
+/// What a solve did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolveReport {
+    /// CG iterations.
+    pub iterations: usize,
+    /// Final residual norm over the right-hand side's norm.
+    pub relative_residual: f64,
+    /// Final root-mean-square residual (units of b).
+    pub rms_residual: f64,
+    /// Whether the tolerance was met within the iteration cap.
+    pub converged: bool,
+}
+
+/// The operator with its multigrid hierarchy and work arrays.
+#[derive(Debug, Clone)]
+pub struct PressureSolver {
+    levels: Vec<Level>,
+    coarse: Option<CoarseFactor>,
+    work: Vec<[Vec<f64>; 3]>,
+    r: Vec<f64>,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    q: Vec<f64>,
+    /// The preconditioner.
+    pub preconditioner: Preconditioner,
+    /// Relative tolerance on the residual norm.
+    pub tolerance: f64,
+    /// Absolute tolerance on the RMS residual (units of b).
+    pub absolute_tolerance: f64,
+    /// Iteration cap.
+    pub max_iterations: usize,
+    /// Red-black Gauss-Seidel sweeps before and after the coarse
+    /// correction on each level of the V-cycle.
+    pub sweeps: usize,
+    /// The hierarchy coarsens while a level has more cells than this; the
+    /// coarsest level is solved exactly by a sparse Cholesky factor.
+    /// Takes effect at the next [`PressureSolver::rebuild_hierarchy`].
+    pub direct_cells: usize,
+}
+
+impl PressureSolver {
+    /// A solver for the operator `fine` (links set, [`Level::finish`] done).
+    pub fn new(fine: Level) -> Self {
+        let mut s = Self {
+            levels: vec![fine],
+            coarse: None,
+            work: Vec::new(),
+            r: Vec::new(),
+            z: Vec::new(),
+            d: Vec::new(),
+            q: Vec::new(),
+            preconditioner: Preconditioner::Multigrid,
+            tolerance: 1e-8,
+            absolute_tolerance: 0.0,
+            max_iterations: 500,
+            sweeps: 2,
+            direct_cells: DIRECT_CELLS,
+        };
+        s.rebuild_hierarchy();
+        s
+    }
+
+    /// The finest level (to update the conductances in place; call
+    /// [`PressureSolver::rebuild_hierarchy`] after).
+    pub fn fine_mut(&mut self) -> &mut Level {
+        &mut self.levels[0]
+    }
+
+    /// Recompute the diagonal and the coarse levels from the finest level.
+    pub fn rebuild_hierarchy(&mut self) {
+        self.levels.truncate(1);
+        self.levels[0].finish();
+        while self.levels.last().expect("a level").len() > self.direct_cells.max(1) {
+            match self.levels.last().expect("a level").coarsen() {
+                Some(c) => self.levels.push(c),
+                None => break,
+            }
+        }
+        let previous = self.coarse.take();
+        self.coarse = CoarseFactor::new(self.levels.last().expect("a level"), previous);
+        self.work = self
+            .levels
+            .iter()
+            .map(|l| [vec![0.0; l.len()], vec![0.0; l.len()], vec![0.0; l.len()]])
+            .collect();
+        let n = self.levels[0].len();
+        for v in [&mut self.r, &mut self.z, &mut self.d, &mut self.q] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+    }
+
+    /// Levels in the hierarchy.
+    pub fn depth(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// Cells of each level, finest first.
+    pub fn level_cells(&self) -> Vec<usize> {
+        self.levels.iter().map(Level::len).collect()
+    }
+
+    /// The unknowns and the lower-triangle non-zeros of the coarsest
+    /// level's factor (`None` when the smoother stands in for it).
+    pub fn direct_size(&self) -> Option<(usize, usize)> {
+        self.coarse.as_ref().map(|f| (f.unknowns(), f.nonzeros()))
+    }
+
+    fn vcycle(&mut self, level: usize) {
+        // work[level] = [x, b, tmp]
+        let last = level + 1 == self.levels.len();
+        let (left, right) = self.work.split_at_mut(level + 1);
+        let [x, b, tmp] = &mut left[level];
+        let lv = &self.levels[level];
+        x.iter_mut().for_each(|v| *v = 0.0);
+        if last {
+            if let Some(factor) = &mut self.coarse {
+                factor.solve(lv, b, x);
+                return;
+            }
+            for _ in 0..10 {
+                lv.colour_sweep(x, b, tmp, 0);
+                lv.colour_sweep(x, b, tmp, 1);
+            }
+            for _ in 0..10 {
+                lv.colour_sweep(x, b, tmp, 1);
+                lv.colour_sweep(x, b, tmp, 0);
+            }
+            return;
+        }
+        for _ in 0..self.sweeps {
+            lv.colour_sweep(x, b, tmp, 0);
+            lv.colour_sweep(x, b, tmp, 1);
+        }
+        let coarse = &self.levels[level + 1];
+        lv.restrict_residual(x, b, coarse, &mut right[0][1]);
+        self.vcycle(level + 1);
+        let (left, right) = self.work.split_at_mut(level + 1);
+        let [x, b, tmp] = &mut left[level];
+        let lv = &self.levels[level];
+        lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
+        for _ in 0..self.sweeps {
+            lv.colour_sweep(x, b, tmp, 1);
+            lv.colour_sweep(x, b, tmp, 0);
+        }
+    }
+
+    fn precondition(&mut self) {
+        match self.preconditioner {
+            Preconditioner::Jacobi => {
+                let d = &self.levels[0].diag;
+                self.z
+                    .par_iter_mut()
+                    .zip(self.r.par_iter())
+                    .zip(d.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
+                    .for_each(|((z, r), d)| *z = r / d);
+            }
+            Preconditioner::Multigrid => {
+                self.work[0][1].copy_from_slice(&self.r);
+                self.vcycle(0);
+                self.z.copy_from_slice(&self.work[0][0]);
+            }
+        }
+    }
+
+    /// Solve `A x = b` from the initial guess in `x` (a warm start).
+    pub fn solve(&mut self, b: &[f64], x: &mut [f64]) -> SolveReport {
+        let lv = &self.levels[0];
+        let plane = lv.plane();
+        let n_active = lv.active.iter().filter(|a| **a).count().max(1) as f64;
+        let singular = !lv.has_dirichlet();
+        let mut bb = b.to_vec();
+        for (c, v) in bb.iter_mut().enumerate() {
+            if !lv.active[c] {
+                *v = 0.0;
+            }
+        }
+        if singular {
+            remove_mean(&mut bb, &lv.active);
+        }
+        for (c, v) in x.iter_mut().enumerate() {
+            if !lv.active[c] {
+                *v = 0.0;
+            }
+        }
+        let bnorm = dot(&bb, &bb, plane).sqrt();
+        lv.apply(x, &mut self.q);
+        let mut r = std::mem::take(&mut self.r);
+        r.iter_mut()
+            .zip(bb.iter().zip(self.q.iter()))
+            .for_each(|(r, (b, q))| *r = b - q);
+        self.r = r;
+        let target = (self.tolerance * bnorm).max(self.absolute_tolerance * n_active.sqrt());
+        let mut rnorm = dot(&self.r, &self.r, plane).sqrt();
+        let mut it = 0;
+        if rnorm > target {
+            self.precondition();
+            if singular {
+                remove_mean(&mut self.z, &self.levels[0].active);
+            }
+            self.d.copy_from_slice(&self.z);
+            let mut rz = dot(&self.r, &self.z, plane);
+            while it < self.max_iterations {
+                it += 1;
+                self.levels[0].apply(&self.d, &mut self.q);
+                let dq = dot(&self.d, &self.q, plane);
+                if dq <= 0.0 {
+                    break;
+                }
+                let alpha = rz / dq;
+                x.par_iter_mut()
+                    .zip(self.d.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
+                    .for_each(|(x, d)| *x += alpha * d);
+                self.r
+                    .par_iter_mut()
+                    .zip(self.q.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
+                    .for_each(|(r, q)| *r -= alpha * q);
+                rnorm = dot(&self.r, &self.r, plane).sqrt();
+                if rnorm <= target {
+                    break;
+                }
+                self.precondition();
+                if singular {
+                    remove_mean(&mut self.z, &self.levels[0].active);
+                }
+                let rz_new = dot(&self.r, &self.z, plane);
+                let beta = rz_new / rz;
+                rz = rz_new;
+                self.d
+                    .par_iter_mut()
+                    .zip(self.z.par_iter())
+                    .with_min_len(CELLS_PER_JOB)
+                    .for_each(|(d, z)| *d = z + beta * *d);
+            }
+        }
+        SolveReport {
+            iterations: it,
+            relative_residual: if bnorm > 0.0 { rnorm / bnorm } else { 0.0 },
+            rms_residual: rnorm / n_active.sqrt(),
+            converged: rnorm <= target,
+        }
+    }
+}
