@@ -1,10 +1,11 @@
 //! One gas step: momentum predictor, pressure equation, correction, scalars.
 //!
-//! Files: this one holds the state, the configuration and the step
-//! as its list of stages; `momentum.rs` the predictor, `projection.rs` the
-//! pressure equation and the correction, `ghosts.rs` the fixed faces and
-//! ghost layers, `scalars.rs` the transported scalars and their budgets,
-//! `sampling.rs` the gas at points and the balances.
+//! Files: this one holds the state and the step as its list of stages;
+//! `config.rs` the settings, `stability.rs` the CFL and viscous limits,
+//! `momentum.rs` the predictor, `projection.rs` the pressure equation and
+//! the correction, `ghosts.rs` the fixed faces and ghost layers,
+//! `scalars.rs` the transported scalars and their budgets, `sampling.rs`
+//! the gas at points and the balances.
 //!
 //! The volume-averaged equations for an incompressible gas of density rho
 //! and viscosity mu, with the gas fraction eps per cell (Model A):
@@ -39,65 +40,15 @@ use crate::error::{GasError, positive};
 use crate::mesh::Mesh;
 use crate::pressure::{Level, PressureSolver, SolveReport};
 
+mod config;
 mod ghosts;
 mod momentum;
 mod projection;
 mod sampling;
 mod scalars;
+mod stability;
 
-/// The form of the pressure term.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ModelForm {
-    /// `-eps grad p` in the gas momentum equation (the paper's).
-    #[default]
-    A,
-    /// `-grad p` in the gas momentum equation.
-    B,
-}
-
-/// Settings of the gas.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GasConfig {
-    /// Density (kg/m3).
-    pub density: f64,
-    /// Dynamic viscosity (Pa s).
-    pub viscosity: f64,
-    /// Gravity (m/s2).
-    pub gravity: Vector3<f64>,
-    /// Time step (s).
-    pub dt: f64,
-    /// Model form.
-    pub model: ModelForm,
-    /// Largest CFL number `dt sum_a |u_a| / h_a` accepted (an error above).
-    pub max_cfl: f64,
-    /// Relative tolerance of the pressure solve.
-    pub pressure_tolerance: f64,
-    /// Absolute tolerance of the pressure solve, as an RMS continuity
-    /// residual (1/s).
-    pub divergence_tolerance: f64,
-    /// Sub-steps a step may split into when the CFL or viscous number of
-    /// `dt` is beyond its limit (eps interpolated linearly across them);
-    /// 1: a checked step, an error beyond the limit.
-    pub max_substeps: u32,
-}
-
-impl GasConfig {
-    /// Air at 75 C (the paper's inlet; incompressible at this density),
-    /// no gravity, Model A.
-    pub fn air_75c(dt: f64) -> Self {
-        Self {
-            density: 1.0134,
-            viscosity: 2.08e-5,
-            gravity: Vector3::zeros(),
-            dt,
-            model: ModelForm::A,
-            max_cfl: 0.8,
-            pressure_tolerance: 1e-9,
-            divergence_tolerance: 1e-10,
-            max_substeps: 1,
-        }
-    }
-}
+pub use config::{GasConfig, ModelForm};
 
 /// A transported cell scalar (temperature, vapour content): the equation
 /// `d(eps phi)/dt + div(eps u phi) = div(eps D grad phi) + s`.
@@ -429,80 +380,6 @@ impl Gas {
             self.jet_velocity[c] = velocity;
         }
         Ok(cells.len())
-    }
-
-    /// The CFL and viscous numbers of the present field at step `dt`.
-    pub fn stability_numbers(&self, dt: f64) -> (f64, f64) {
-        let h = self.mesh.h();
-        // An axis of one cell with slip or periodic sides carries no
-        // gradient: it does not limit the step.
-        let n = self.mesh.n();
-        let flat = |a: usize| {
-            n[a] == 1
-                && matches!(self.bc[2 * a], Boundary::Slip | Boundary::Periodic)
-                && matches!(self.bc[2 * a + 1], Boundary::Slip | Boundary::Periodic)
-        };
-        let axes: Vec<usize> = (0..3).filter(|&a| !flat(a)).collect();
-        let cfl = self
-            .compact
-            .par_iter()
-            .map(|&c| {
-                let s = self.mesh.stride();
-                axes.iter()
-                    .map(|&a| self.u[a][c].abs().max(self.u[a][c + s[a]].abs()) / h[a])
-                    .sum::<f64>()
-            })
-            .reduce(|| 0.0, f64::max)
-            * dt;
-        // The fastest diffusion: momentum or a scalar.
-        let nu = self
-            .scalars
-            .iter()
-            .map(|s| s.diffusivity)
-            .fold(self.cfg.viscosity / self.cfg.density, f64::max);
-        let visc = dt
-            * nu
-            * (0..3)
-                .filter(|&a| !flat(a))
-                .map(|a| 2.0 / (h[a] * h[a]))
-                .sum::<f64>();
-        (cfl, visc)
-    }
-
-    /// The largest step the present field allows (CFL at `max_cfl`, viscous
-    /// number at 0.9).
-    pub fn stable_dt(&self) -> f64 {
-        let (c, v) = self.stability_numbers(1.0);
-        let a = if c > 0.0 {
-            self.cfg.max_cfl / c
-        } else {
-            f64::INFINITY
-        };
-        let b = if v > 0.0 { 0.9 / v } else { f64::INFINITY };
-        a.min(b)
-    }
-
-    /// Check the step against the CFL and viscous limits.
-    pub fn check_time_step(&self) -> Result<(f64, f64), GasError> {
-        let dt = self.cfg.dt;
-        let (cfl, visc) = self.stability_numbers(dt);
-        if cfl.is_nan() || cfl > self.cfg.max_cfl {
-            return Err(GasError::TimeStep {
-                dt,
-                why: "CFL number",
-                value: cfl,
-                limit: self.cfg.max_cfl,
-            });
-        }
-        if visc.is_nan() || visc > 0.9 {
-            return Err(GasError::TimeStep {
-                dt,
-                why: "viscous number dt nu sum 2/h^2",
-                value: visc,
-                limit: 0.9,
-            });
-        }
-        Ok((cfl, visc))
     }
 
     /// Advance `n` steps; the report of the last. The loop runs on a worker
