@@ -1,5 +1,9 @@
 //! Verification of `granflow-dem`.
 //!
+//! One file for the crate's 5 cases (each a function with its reference,
+//! tolerance and the reason for it), so that they read as the crate's rows
+//! of the verification table; the file is above 600 lines for that reason.
+//!
 //! - `dem-pair-impact`: the `hertz-normal-impact` pair (two of the paper's
 //!   particles, 1 and 11 m/s) run through the engine: contact duration
 //!   against Hertz (e = 1) and the achieved restitution (e = 0.8).

@@ -1,5 +1,9 @@
 //! Verification of `granflow-gas`.
 //!
+//! One file for the crate's 5 cases (each a function with its reference,
+//! tolerance and the reason for it), so that they read as the crate's rows
+//! of the verification table; the file is above 600 lines for that reason.
+//!
 //! - `poiseuille`: plane channel flow driven by a body force against the
 //!   parabola (`--sweep`: order of accuracy and cost);
 //! - `lid-driven-cavity`: Re = 100 and 1000 against the centre-line

@@ -1,5 +1,9 @@
 //! Verification of `granflow-psychro`.
 //!
+//! One file for the crate's 4 cases (each a function with its reference,
+//! tolerance and the reason for it), so that they read as the crate's rows
+//! of the verification table; the file is above 600 lines for that reason.
+//!
 //! - `psychrometrics`: against `crates/psychro/tests/data/psychro_oracle.csv`
 //!   (PsychroLib 2.5.0 and CoolProp 8.0.0, 20-90 deg C, W = 0.001-0.03, 1 atm)
 //!   and the CoolProp property tables beside it.

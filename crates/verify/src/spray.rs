@@ -1,5 +1,9 @@
 //! Verification of `granflow-spray`.
 //!
+//! One file for the crate's 3 cases (each a function with its reference,
+//! tolerance and the reason for it), so that they read as the crate's rows
+//! of the verification table; the file is above 600 lines for that reason.
+//!
 //! - `spray-chord`: particles on straight lines at constant speed through the
 //!   zone: residence time against the analytic chord length / speed, within
 //!   one sampling interval (`--sweep`: the error against the interval).
