@@ -10,6 +10,9 @@
 //! - `energy-conservation`: 1,000 particles with random velocities in a box
 //!   of planes, e = 1, mu = 0, no gravity: the drift of kinetic plus Hertz
 //!   elastic energy (`--sweep`: its order in dt).
+//! - `settled-bed`: 5,000 particles poured into a 0.07 m cylinder and
+//!   settled: bulk packing of a core, the base force against the weight
+//!   (Janssen), the kinetic energy left; the bed's H/D reported;
 //! - `restitution-in-bed`: a particle dropped onto one resting on a plate,
 //!   against LIGGGHTS 3.8 on the same scene (the pair's e is not the pair
 //!   test's there: the plate contact acts during the pair contact);
