@@ -12,9 +12,10 @@
 //!   gas density of the flow and the balances is constant (the
 //!   projection's, dry air at `gas.temperature`), while the drag law sees
 //!   each cell's own moist-air density and viscosity
-//!   ([`Heat::drag_properties`], given to the coupling every interval). The walls are adiabatic, or with
-//!   `heat.wall_coefficient` exchange `h A (T_w - T)` with the gas of the
-//!   cells beside them (blocked cells, thin walls, wall sides of the mesh).
+//!   ([`Heat::drag_properties`], given to the coupling every interval).
+//!   The walls are adiabatic, or with `heat.wall_coefficient` exchange
+//!   `h A (T_w - T)` with the gas of the cells beside them (blocked cells,
+//!   thin walls, wall sides of the mesh).
 //! - Particles: each carries a film (the psychro crate's [`WetParticle`]);
 //!   suspension deposited by the spray zone (Eq. 6-7) feeds it (water to
 //!   the film, solids to the particle, what a covered particle cannot take
