@@ -37,6 +37,15 @@ fn dem(p: Particles, dt: f64) -> Dem {
 
 /// A 4 x 4 x 8 mesh of 6 mm cells (2 diameters), inflow 0.5 m/s.
 fn gas(dt: f64) -> Gas {
+    let mut c = GasConfig::air_75c(dt);
+    c.gravity = Vector3::new(0.0, 0.0, -9.81);
+    c.pressure_tolerance = 1e-11;
+    c.divergence_tolerance = 1e-12;
+    gas_with(c)
+}
+
+/// The mesh and boundaries of [`gas`] with the gas configuration `c`.
+fn gas_with(c: GasConfig) -> Gas {
     let mesh = Mesh::new(
         Vector3::zeros(),
         Vector3::new(0.024, 0.024, 0.048),
@@ -58,10 +67,6 @@ fn gas(dt: f64) -> Gas {
         ),
         Boundary::Outlet { pressure: 0.0 },
     ];
-    let mut c = GasConfig::air_75c(dt);
-    c.gravity = Vector3::new(0.0, 0.0, -9.81);
-    c.pressure_tolerance = 1e-11;
-    c.divergence_tolerance = 1e-12;
     Gas::new(mesh, bc, c).unwrap()
 }
 
@@ -495,30 +500,11 @@ fn cell_properties_reach_the_drag_law() {
         (c.dem.particles.external_damping[0], c.drag_properties(0))
     };
     let (rho2, mu2) = (1.1, 1.9e-5);
-    let mut other = gas(1e-4);
-    {
-        // The same mesh and boundaries with another gas's properties.
-        let mesh = other.mesh().clone();
-        let mut gc = *other.config();
-        gc.density = rho2;
-        gc.viscosity = mu2;
-        let bc = [
-            Boundary::Slip,
-            Boundary::Slip,
-            Boundary::Slip,
-            Boundary::Slip,
-            Boundary::inlet_uniform(
-                &mesh,
-                Side {
-                    axis: 2,
-                    high: false,
-                },
-                0.5,
-            ),
-            Boundary::Outlet { pressure: 0.0 },
-        ];
-        other = Gas::new(mesh, bc, gc).unwrap();
-    }
+    // The same mesh and boundaries with another gas's properties.
+    let mut gc = *gas(1e-4).config();
+    gc.density = rho2;
+    gc.viscosity = mu2;
+    let other = gas_with(gc);
     let (c_cells, seen) = frozen_c(gas(1e-4), Some((rho2, mu2)));
     let (c_other, _) = frozen_c(other, None);
     let (c_base, base) = frozen_c(gas(1e-4), None);

@@ -42,7 +42,6 @@ pub(crate) struct CoarseFactor {
     /// Lower-triangle pattern, column by column (CSC).
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
-    values: Vec<f64>,
     symbolic: SymbolicLlt<usize>,
     llt: Llt<usize, f64>,
     rhs: Vec<f64>,
@@ -165,7 +164,6 @@ impl CoarseFactor {
             unknown: a.unknown,
             col_ptr: a.col_ptr,
             row_idx: a.row_idx,
-            values: a.values,
             symbolic,
             llt,
         })
@@ -178,7 +176,7 @@ impl CoarseFactor {
 
     /// Non-zeros of the factor's input (the lower triangle of `A`).
     pub(crate) fn nonzeros(&self) -> usize {
-        self.values.len()
+        self.row_idx.len()
     }
 
     /// `x = A^{-1} b` on the level (closed cells `x = b`, pockets and
