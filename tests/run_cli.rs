@@ -166,17 +166,25 @@ fn check_prints_the_derived_values() {
 }
 
 /// The pipeline forms (`--quick`: 0.02 s of start-up and of statistics
-/// after a settle of at most 0.1 s) of the two quick scenes.
+/// after a settle of at most 0.1 s) of the two quick scenes, each with
+/// 1,500 of its 6,000 particles (its geometry, flows and spray as shipped):
+/// the settle of 6,000 cost CI about a minute per scene, and every stage
+/// runs the same with fewer.
 #[test]
 fn quick_scenes_run_end_to_end() {
     for (scene, tube) in [
         ("scenes/wurster_quick.toml", true),
         ("scenes/top_spray_quick.toml", false),
     ] {
-        let dir = temp(scene.rsplit('/').next().unwrap());
+        let name = scene.rsplit('/').next().unwrap();
+        let dir = temp(name);
+        let text_in = std::fs::read_to_string(scene).expect(scene);
+        assert!(text_in.contains("count = 6000"), "{scene}");
+        let copy = temp(&format!("{name}.toml"));
+        std::fs::write(&copy, text_in.replace("count = 6000", "count = 1500")).expect("copy");
         let o = granflow(&[
             "run",
-            scene,
+            copy.to_str().unwrap(),
             "--quick",
             "--out",
             dir.to_str().unwrap(),
@@ -184,7 +192,7 @@ fn quick_scenes_run_end_to_end() {
         ]);
         assert!(o.status.success(), "{scene}: {}", text(&o));
         let s = summary(&dir);
-        assert_eq!(s["particles"], 6000, "{scene}");
+        assert_eq!(s["particles"], 1500, "{scene}");
         assert!(
             s["liquid_imbalance_kg"].as_f64().unwrap().abs()
                 <= 1e-12 * s["liquid_sprayed_kg"].as_f64().unwrap()
@@ -195,6 +203,7 @@ fn quick_scenes_run_end_to_end() {
         );
         assert_eq!(s.get("mean_tube_flux_kg_s").is_some(), tube);
         let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_file(&copy);
     }
 }
 

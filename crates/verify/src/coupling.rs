@@ -386,11 +386,12 @@ pub struct FluidizationCurve {
 
 /// `n` of the paper's particles poured into a `w x w` box and settled,
 /// then gas (Gidaspow drag, cells of 2 diameters) at superficial velocities
-/// from 0.2 to 2.4 m/s, each held `hold` s (8 `hold` above 1.6 m/s): the
-/// bed pressure drop (from the distributor face to the outlet, less the
-/// gas's hydrostatic part) averaged over the second half of each hold (the
-/// last three quarters of the long ones).
-pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
+/// from 0.2 to 2.4 m/s, each held `hold` s (8 `hold` above 1.6 m/s where
+/// `plateau` asks for the fluidized plateau): the bed pressure drop (from
+/// the distributor face to the outlet, less the gas's hydrostatic part)
+/// averaged over the second half of each hold (the last three quarters of
+/// the long ones).
+pub fn fluidization_curve(n: usize, w: f64, hold: f64, plateau: bool) -> FluidizationCurve {
     let (h, l) = (0.006, 0.15);
     let nc = (w / h).round() as usize;
     let w = nc as f64 * h;
@@ -477,9 +478,11 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
     let porosity = 1.0 - n as f64 * vp / (area * (top - 0.5 * R));
     let per_hold = (hold / gcfg.dt).round() as usize;
     let mut points = Vec::new();
-    // The fluidized points are held 8 times longer and averaged over their
-    // last three quarters: a bubbling or slugging bed's pressure drop
-    // fluctuates by tens of per cent about the weight.
+    // Where the plateau is checked, the fluidized points are held 8 times
+    // longer and averaged over their last three quarters: a bubbling or
+    // slugging bed's pressure drop fluctuates by tens of per cent about the
+    // weight. Where only u_mf is checked (from the fixed-bed points), they
+    // get the plain hold.
     for u in [0.2, 0.4, 0.6, 0.8, 1.0, 1.1, 1.2, 1.4, 1.8, 2.4] {
         let mesh = c.gas.mesh().clone();
         c.gas
@@ -487,7 +490,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
             .expect("valid inlet");
         let mut sum = 0.0;
         let mut k = 0;
-        let (steps, from) = if u > 1.6 {
+        let (steps, from) = if plateau && u > 1.6 {
             (8 * per_hold, 2 * per_hold)
         } else {
             (per_hold, per_hold / 2)
@@ -546,7 +549,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64) -> FluidizationCurve {
 
 fn fluidization_quantities(n: usize, w: f64, hold: f64, plateau: bool) -> Vec<Quantity> {
     const C: &str = "fluidization-curve";
-    let (f, wall) = timed(|| fluidization_curve(n, w, hold));
+    let (f, wall) = timed(|| fluidization_curve(n, w, hold, plateau));
     let gas = air(1.0);
     let wen_yu = minimum_fluidization_wen_yu(&suspension(&gas)).expect("u_mf");
     let curve: Vec<String> = f
