@@ -71,8 +71,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t = std::time::Instant::now();
     dem.run(steps)?;
     let s = t.elapsed().as_secs_f64();
+    // FNV-1a over the bits of every position and velocity: equal for two
+    // builds (or thread counts) exactly when their states are identical.
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
+        for c in x.iter().chain(v.iter()) {
+            for byte in c.to_bits().to_le_bytes() {
+                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
     println!(
-        "granflow particles {n} steps {steps} threads {} seconds {s:.3} particle_steps_per_s {:.4e} contacts {} pairs {} rebuilds {} model {}",
+        "granflow particles {n} steps {steps} threads {} seconds {s:.3} particle_steps_per_s {:.4e} contacts {} pairs {} rebuilds {} model {} state_fnv {hash:016x}",
         rayon::current_num_threads(),
         (n * steps) as f64 / s,
         dem.stats().contacts,

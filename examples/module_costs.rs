@@ -46,6 +46,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let restore = || checkpoint::from_bytes(&bytes, scene.clone(), ckpt);
     let mut all = restore()?;
     let base = time("everything on", &mut all, intervals)?;
+    let simulated = scene.scene.startup + scene.scene.duration;
+    let gas_steps = (simulated / scene.scene.gas_dt).round();
+    println!(
+        "{:<28} {:>9.2} h for the scene's start-up and statistics ({simulated} s, {gas_steps} gas steps)",
+        "at this speed",
+        base * 1e-3 * gas_steps / 3600.0
+    );
     let mut no_spray = restore()?;
     no_spray.spray = None;
     no_spray.tube_tracker = None;

@@ -1,39 +1,49 @@
-//! The force evaluation of a step: velocities predicted to the full step,
-//! then, monomorphised on the contact kernel, the pair pass (one result per
+//! The force evaluation of a step: velocities predicted to the full step
+//! (at the start; the step predicts them in its first sweep), then,
+//! monomorphised on the contact kernel, the pair pass (one result per
 //! pair), the wall pass (per particle, histories matched by wall and
-//! feature), and the per-particle sum in a fixed order.
+//! feature), and the per-particle sum in a fixed order with the step's
+//! second half kick.
 
 use super::*;
 
 impl Dem {
-    /// Forces and torques at the present positions, seen with the
-    /// velocities predicted to the full step from the last force.
-    pub(super) fn evaluate_forces(&mut self) {
+    /// The velocities predicted to the full step from the last force,
+    /// `v + dt/2 F/m` (and `w`), which the contacts see. The step computes
+    /// them in its first sweep; this pass serves the start and a step whose
+    /// particles were re-ordered.
+    pub(super) fn predict(&mut self) {
         let h = 0.5 * self.cfg.dt;
         let rotation = self.cfg.rotation;
-        {
-            let p = &self.particles;
-            self.v_pred
-                .par_iter_mut()
-                .zip(self.w_pred.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (vp, wp))| {
-                    *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
-                    *wp = if rotation {
-                        p.omega[i] + p.torque[i] * (h / p.inertia[i])
-                    } else {
-                        p.omega[i]
-                    };
-                });
-        }
+        let p = &self.particles;
+        self.v_pred
+            .par_iter_mut()
+            .zip(self.w_pred.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (vp, wp))| {
+                *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
+                *wp = if rotation {
+                    p.omega[i] + p.torque[i] * (h / p.inertia[i])
+                } else {
+                    p.omega[i]
+                };
+            });
+    }
+
+    /// Forces and torques at the present positions, seen with the
+    /// predicted velocities (see [`Dem::predict`]); with `kick`, the second
+    /// half kick of the step follows each particle's sum.
+    pub(super) fn evaluate_forces(&mut self, kick: bool) {
         let model = self.model;
-        model.dispatch(Forces { dem: self });
+        model.dispatch(Forces { dem: self, kick });
     }
 }
 
 /// The force evaluation, monomorphised on the contact kernel.
 struct Forces<'a> {
     dem: &'a mut Dem,
+    /// Follow each particle's sum with the second half kick.
+    kick: bool,
 }
 
 impl KernelVisitor for Forces<'_> {
@@ -52,7 +62,8 @@ impl KernelVisitor for Forces<'_> {
             radius: p.radius[i],
         };
         // Pairs.
-        let (pairs, props) = (&d.pairs, &d.pair_prop);
+        let pairs = &d.pairs;
+        let (e_pp, g_pp) = (d.e_pp, d.g_pp);
         let contacts: usize = d
             .pair_out
             .par_iter_mut()
@@ -70,7 +81,11 @@ impl KernelVisitor for Forces<'_> {
                     return 0;
                 }
                 let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
-                    Some(kin) => k.evaluate(&props[n], &kin, hist, dt),
+                    Some(kin) => {
+                        let props =
+                            pair_props(e_pp, g_pp, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+                        k.evaluate(&props, &kin, hist, dt)
+                    }
                     None => ContactForce::default(),
                 };
                 *out = (cf.force, cf.torque_a, cf.torque_b);
@@ -167,15 +182,18 @@ impl KernelVisitor for Forces<'_> {
             })
             .sum();
         let t2 = std::time::Instant::now();
-        // Accumulate in a fixed order.
+        // Accumulate in a fixed order, then the second half kick.
         let g = d.cfg.gravity;
+        let (kick, rotation, h) = (self.kick, d.cfg.rotation, 0.5 * dt);
         let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
         let linear = d.linear_external;
         let vp = &d.v_pred;
         let pm = &mut d.particles;
         let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
-        let (mass, ef, et, damping) = (
+        let (velocity, omega) = (&mut pm.velocity, &mut pm.omega);
+        let (mass, inertia, ef, et, damping) = (
             &pm.mass,
+            &pm.inertia,
             &pm.external_force,
             &pm.external_torque,
             &pm.external_damping,
@@ -184,8 +202,10 @@ impl KernelVisitor for Forces<'_> {
             .par_iter_mut()
             .zip(torque.par_iter_mut())
             .zip(vint.par_iter_mut())
+            .zip(velocity.par_iter_mut())
+            .zip(omega.par_iter_mut())
             .enumerate()
-            .for_each(|(i, ((f, t), vi))| {
+            .for_each(|(i, ((((f, t), vi), v), w))| {
                 let mut fs = g * mass[i] + ef[i] + wall_out[i].0;
                 if linear {
                     fs -= vp[i] * damping[i];
@@ -204,6 +224,12 @@ impl KernelVisitor for Forces<'_> {
                 }
                 *f = fs;
                 *t = ts;
+                if kick {
+                    *v += fs * (h / mass[i]);
+                    if rotation {
+                        *w += ts * (h / inertia[i]);
+                    }
+                }
             });
         d.timing.pairs += (t1 - t0).as_secs_f64();
         d.timing.walls += (t2 - t1).as_secs_f64();

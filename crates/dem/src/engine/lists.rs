@@ -138,15 +138,6 @@ impl Dem {
             fill[j as usize] += 1;
         }
         self.pair_out = vec![(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); new.len()];
-        // Effective properties per pair, once per build instead of every step.
-        let (e, g) = (self.e_pp, self.g_pp);
-        self.pair_prop = new
-            .par_iter()
-            .map(|&(i, j)| {
-                let (i, j) = (i as usize, j as usize);
-                pair_props(e, g, p.radius[i], p.radius[j], p.mass[i], p.mass[j])
-            })
-            .collect();
         self.pairs = new;
         self.hist = hist;
         self.inc_start = count;

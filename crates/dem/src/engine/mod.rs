@@ -16,6 +16,10 @@
 //!    linear part `-c v` at the predicted velocity too, and `v dt` summed
 //!    for the caller's impulse); the second half kick.
 //!
+//! The passes are fused where the data allow: step 1 with the velocity
+//! prediction and the rebuild and bounds criteria (one sweep), step 4 with
+//! the second half kick.
+//!
 //! The passes by file: `checks.rs` (the state's checks), `order.rs`
 //! (memory order), `lists.rs` (pair and wall lists), `forces.rs` (the
 //! force passes); this file has the types, construction and the step.
@@ -125,15 +129,16 @@ pub type WallHist = Vec<(u32, u32, ContactHistory)>;
 /// Wall time of the engine by pass (s), summed over the steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DemTiming {
-    /// Kicks and drift, the bounds check and the rebuild criterion.
+    /// The first half kick and drift with the velocity prediction, the
+    /// bounds check and the rebuild criterion.
     pub integrate: f64,
     /// Neighbour-list builds, wall candidates and memory re-sorts.
     pub lists: f64,
-    /// Velocity prediction and the pair kernel.
+    /// The pair kernel.
     pub pairs: f64,
     /// The wall kernel.
     pub walls: f64,
-    /// Summing the forces per particle.
+    /// Summing the forces per particle, with the second half kick.
     pub sum: f64,
 }
 
@@ -170,7 +175,6 @@ pub struct Dem {
     g_pw: f64,
     grid: CellGrid,
     pairs: Vec<(u32, u32)>,
-    pair_prop: Vec<PairProperties>,
     hist: Vec<ContactHistory>,
     pair_out: Vec<PairOut>,
     inc_start: Vec<u32>,
@@ -260,7 +264,6 @@ impl Dem {
             g_pw: pw.g_eff,
             grid,
             pairs: Vec::new(),
-            pair_prop: Vec::new(),
             hist: Vec::new(),
             pair_out: Vec::new(),
             inc_start: Vec::new(),
@@ -297,7 +300,8 @@ impl Dem {
             .torque
             .iter_mut()
             .for_each(|t| *t = Vector3::zeros());
-        dem.evaluate_forces();
+        dem.predict();
+        dem.evaluate_forces(false);
         Ok(dem)
     }
 
@@ -481,67 +485,94 @@ impl Dem {
     pub fn step(&mut self) -> Result<(), DemError> {
         let t0 = std::time::Instant::now();
         self.last_order = None;
-        let dt = self.cfg.dt;
-        let h = 0.5 * dt;
-        let rotation = self.cfg.rotation;
-        {
-            let p = &mut self.particles;
-            let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
-            let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
-            x.par_iter_mut()
-                .zip(v.par_iter_mut())
-                .zip(w.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, ((x, v), w))| {
-                    *v += f[i] * (h / m[i]);
-                    if rotation {
-                        *w += t[i] * (h / ii[i]);
-                    }
-                    *x += *v * dt;
-                });
+        let (moved, outside) = self.kick_drift_predict();
+        if outside {
+            if self.cfg.leaving == Leaving::Remove {
+                self.remove_outside();
+            }
+            self.check_bounds()?;
         }
-        if self.cfg.leaving == Leaving::Remove {
-            self.remove_outside();
-        }
-        self.check_bounds()?;
-        let half_skin = 0.5 * self.cfg.skin;
-        let moved = self
-            .particles
-            .position
-            .par_iter()
-            .zip(self.x_build.par_iter())
-            .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin);
+        // A removal re-ordered the particles (and rebuilt the lists): the
+        // predictions follow them, and the displacement since that build is
+        // measured again.
+        let moved = if self.last_order.is_some() {
+            self.predict();
+            self.moved_half_skin()
+        } else {
+            moved
+        };
         let t1 = std::time::Instant::now();
         self.timing.integrate += (t1 - t0).as_secs_f64();
         if moved || self.pairs.is_empty() && self.stats.steps == 0 {
             let every = u64::from(self.cfg.sort_every);
             if every > 0 && self.stats.rebuilds.is_multiple_of(every) {
                 self.sort_by_cell();
+                self.predict();
             } else {
                 self.rebuild();
             }
         }
         self.timing.lists += t1.elapsed().as_secs_f64();
-        self.evaluate_forces();
-        let t2 = std::time::Instant::now();
-        {
-            let p = &mut self.particles;
-            let (v, w) = (&mut p.velocity, &mut p.omega);
-            let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
-            v.par_iter_mut()
-                .zip(w.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (v, w))| {
-                    *v += f[i] * (h / m[i]);
-                    if rotation {
-                        *w += t[i] * (h / ii[i]);
-                    }
-                });
-        }
-        self.time += dt;
+        self.evaluate_forces(true);
+        self.time += self.cfg.dt;
         self.stats.steps += 1;
-        self.timing.integrate += t2.elapsed().as_secs_f64();
         Ok(())
+    }
+
+    /// The step's first pass over the particles: the half kick
+    /// `v += dt/2 F/m` (and `w`), the drift `x += dt v`, the velocities
+    /// predicted to the full step with the same force (`v + dt/2 F/m`, what
+    /// the contacts see), and whether any particle moved more than half the
+    /// skin since the last list build or left the domain (or is not
+    /// finite), in one sweep.
+    fn kick_drift_predict(&mut self) -> (bool, bool) {
+        let dt = self.cfg.dt;
+        let h = 0.5 * dt;
+        let rotation = self.cfg.rotation;
+        let half_skin = 0.5 * self.cfg.skin;
+        let (lo, hi) = (self.cfg.lo, self.cfg.hi);
+        let p = &mut self.particles;
+        let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
+        let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
+        let x_build = &self.x_build;
+        x.par_iter_mut()
+            .zip(v.par_iter_mut())
+            .zip(w.par_iter_mut())
+            .zip(self.v_pred.par_iter_mut())
+            .zip(self.w_pred.par_iter_mut())
+            .enumerate()
+            .map(|(i, ((((x, v), w), vp), wp))| {
+                let kick = f[i] * (h / m[i]);
+                *v += kick;
+                *x += *v * dt;
+                *vp = *v + kick;
+                if rotation {
+                    let spin = t[i] * (h / ii[i]);
+                    *w += spin;
+                    *wp = *w + spin;
+                } else {
+                    *wp = *w;
+                }
+                // (No list build yet, or a state whose build positions are
+                // missing: rebuild.)
+                let moved = x_build
+                    .get(i)
+                    .is_none_or(|b| (*x - b).norm_squared() > half_skin * half_skin);
+                let inside = (0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k]);
+                (moved, !inside)
+            })
+            .reduce(|| (false, false), |a, b| (a.0 || b.0, a.1 || b.1))
+    }
+
+    /// Whether a particle moved more than half the skin since the last
+    /// list build.
+    fn moved_half_skin(&self) -> bool {
+        let half_skin = 0.5 * self.cfg.skin;
+        self.particles
+            .position
+            .par_iter()
+            .zip(self.x_build.par_iter())
+            .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin)
     }
 
     /// Run `n` steps. The loop runs on a worker of the current rayon pool,
