@@ -4,7 +4,12 @@
 //! (the DEM alone), in one run; milliseconds per interval and the stage
 //! split. A module a scene leaves out should cost nothing measurable.
 //!
-//! `cargo run --release --example module_costs -- SCENE CHECKPOINT [INTERVALS]`
+//! `cargo run --release --example module_costs -- SCENE CHECKPOINT [INTERVALS] [MOMENTUM_SCENE]`
+//!
+//! With `MOMENTUM_SCENE` (a scene of the same apparatus but another nozzle
+//! spreading, `momentum_radius` or `momentum_length`), the restored gas
+//! takes that scene's nozzle momentum in place of the checkpoint's and runs
+//! `INTERVALS` gas steps to adjust before the timings.
 
 use std::path::Path;
 use std::time::Instant;
@@ -43,7 +48,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let intervals: usize = args.get(3).map_or(Ok(50), |s| s.parse())?;
     let scene = Scene::from_file(Path::new(scene_path))?;
     let bytes = std::fs::read(ckpt)?;
-    let restore = || checkpoint::from_bytes(&bytes, scene.clone(), ckpt);
+    let momentum = match args.get(4) {
+        Some(path) => {
+            let other = Scene::from_file(Path::new(path))?;
+            Some(granflow::apparatus::Apparatus::build(&other)?)
+        }
+        None => None,
+    };
+    let restore = || -> Result<Simulation, Box<dyn std::error::Error>> {
+        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        if let (Some(other), Some(gas)) = (&momentum, sim.engine.gas_mut()) {
+            for component in gas.body_force.iter_mut() {
+                component.iter_mut().for_each(|f| *f = 0.0);
+            }
+            other.add_nozzle_momentum(gas);
+            for _ in 0..intervals {
+                sim.step()?;
+            }
+        }
+        Ok(sim)
+    };
     let mut all = restore()?;
     let base = time("everything on", &mut all, intervals)?;
     let simulated = scene.scene.startup + scene.scene.duration;

@@ -205,6 +205,15 @@ impl Apparatus {
             gas.add_jet(&n.tip, 0.0, n.flow, Vector3::zeros())
                 .map_err(|e| SceneError::physics("nozzle", e))?;
         }
+        self.add_nozzle_momentum(gas);
+        Ok(())
+    }
+
+    /// Add the nozzle's momentum to the gas's body force (part of
+    /// [`Apparatus::install_nozzle`]; alone, it lets a study swap one
+    /// nozzle spreading for another on a restored state).
+    pub fn add_nozzle_momentum(&self, gas: &mut Gas) {
+        let n = &self.nozzle;
         let cells = n.momentum_cells.len() as f64;
         if n.thrust > 0.0 && cells > 0.0 {
             let f = n.thrust / (cells * gas.mesh().cell_volume());
@@ -214,7 +223,6 @@ impl Apparatus {
                 }
             }
         }
-        Ok(())
     }
 
     /// Whether the walls' solid holds `p` (for the gas).
