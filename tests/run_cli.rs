@@ -63,6 +63,16 @@ fn tiny_run_writes_its_outputs_and_restarts() {
     assert!(s["max_gas_balance_residual"].as_f64().unwrap() < 1e-6);
     let series = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
     assert!(series.lines().count() >= 4, "{series}");
+    // The coating CV column: a CV, finite and not negative, in every row.
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let cv = header
+        .iter()
+        .position(|h| *h == "coating_cv")
+        .expect("column");
+    for line in series.lines().skip(1) {
+        let x: f64 = line.split(',').nth(cv).unwrap().parse().unwrap();
+        assert!(x.is_finite() && x >= 0.0, "{line}");
+    }
     // The resolved scene parses back to the same scene.
     let resolved = std::fs::read_to_string(dir.join("scene.resolved.toml")).unwrap();
     let again = granflow::Scene::load(&resolved, "resolved").expect("the echo is a valid scene");

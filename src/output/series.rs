@@ -35,6 +35,10 @@ pub struct Observation {
     pub deposited: f64,
     /// Overspray so far (kg).
     pub overspray: f64,
+    /// Coefficient of variation of the suspension deposited per particle
+    /// so far (the coating CV; 0 before any deposition; NaN in a row kept
+    /// from a run that did not record it).
+    pub coating_cv: f64,
     /// Relative residual of the last gas step's volume balance.
     pub gas_residual: f64,
     /// Gas sub-steps of the last step.
@@ -49,12 +53,12 @@ pub struct Observation {
 
 impl Observation {
     /// The CSV header.
-    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s";
+    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s,coating_cv";
 
     /// The row.
     pub fn csv(&self) -> String {
         format!(
-            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e}",
+            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e},{:.5}",
             self.time,
             self.pressure_drop,
             self.dp_over_weight,
@@ -72,17 +76,19 @@ impl Observation {
             self.substeps,
             self.pressure_iterations,
             self.wall_s,
-            self.particle_steps_per_s
+            self.particle_steps_per_s,
+            self.coating_cv
         )
     }
 }
 
 impl Observation {
     /// A row of `timeseries.csv` read back (a restart into the same folder
-    /// keeps the rows before it); `None` for a line of another layout.
+    /// keeps the rows before it; a row of the layout before the coating CV
+    /// column keeps a NaN there); `None` for a line of another layout.
     pub fn parse(line: &str) -> Option<Self> {
         let v: Vec<&str> = line.split(',').collect();
-        if v.len() != 18 {
+        if v.len() != 18 && v.len() != 19 {
             return None;
         }
         let f = |k: usize| v[k].trim().parse::<f64>().ok();
@@ -106,6 +112,7 @@ impl Observation {
             pressure_iterations: u(15)?,
             wall_s: f(16)?,
             particle_steps_per_s: f(17)?,
+            coating_cv: if v.len() == 19 { f(18)? } else { f64::NAN },
         })
     }
 }
@@ -156,13 +163,14 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
         None => (0.0, 0.0),
     };
     let w = weight_per_area(sim);
-    let (sprayed, deposited, overspray, in_zone) =
-        sim.spray.as_ref().map_or((0.0, 0.0, 0.0, 0), |s| {
+    let (sprayed, deposited, overspray, in_zone, coating_cv) =
+        sim.spray.as_ref().map_or((0.0, 0.0, 0.0, 0, 0.0), |s| {
             (
                 s.totals.sprayed,
                 s.totals.deposited,
                 s.totals.overspray,
                 s.in_zone,
+                granflow_spray::stats::coefficient_of_variation(&s.deposited),
             )
         });
     Observation {
@@ -187,10 +195,45 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
         sprayed,
         deposited,
         overspray,
+        coating_cv,
         gas_residual: residual,
         substeps: sim.last.substeps,
         pressure_iterations: sim.last.pressure_iterations,
         wall_s,
         particle_steps_per_s,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_read_back_with_and_without_the_coating_cv() {
+        let row = Observation {
+            time: 0.25,
+            in_spray_zone: 3,
+            deposited: 1.5e-6,
+            coating_cv: 2.125,
+            substeps: 1,
+            pressure_iterations: 7,
+            ..Default::default()
+        };
+        let line = row.csv();
+        let back = Observation::parse(&line).expect("its own row");
+        assert_eq!(back.coating_cv, 2.125);
+        assert_eq!(back.in_spray_zone, 3);
+        // The layout before the column: kept, the CV not recorded.
+        let old = line.rsplit_once(',').expect("columns").0;
+        assert!(
+            Observation::parse(old)
+                .expect("old row")
+                .coating_cv
+                .is_nan()
+        );
+        assert_eq!(
+            Observation::HEADER.split(',').count(),
+            line.split(',').count()
+        );
     }
 }

@@ -21,8 +21,9 @@
 //! the second half kick.
 //!
 //! The passes by file: `checks.rs` (the state's checks), `order.rs`
-//! (memory order), `lists.rs` (pair and wall lists), `forces.rs` (the
-//! force passes); this file has the types, construction and the step.
+//! (memory order), `lists.rs` (pair and wall lists), `integrate.rs` (the
+//! step's first sweep), `forces.rs` (the force passes); this file has the
+//! types, construction and the step.
 
 use granflow_contact::{
     ContactForce, ContactHistory, ContactKinematics, ContactModel, Kernel, KernelVisitor, Material,
@@ -38,6 +39,7 @@ use crate::particles::Particles;
 
 mod checks;
 mod forces;
+mod integrate;
 mod lists;
 mod order;
 
@@ -517,62 +519,6 @@ impl Dem {
         self.time += self.cfg.dt;
         self.stats.steps += 1;
         Ok(())
-    }
-
-    /// The step's first pass over the particles: the half kick
-    /// `v += dt/2 F/m` (and `w`), the drift `x += dt v`, the velocities
-    /// predicted to the full step with the same force (`v + dt/2 F/m`, what
-    /// the contacts see), and whether any particle moved more than half the
-    /// skin since the last list build or left the domain (or is not
-    /// finite), in one sweep.
-    fn kick_drift_predict(&mut self) -> (bool, bool) {
-        let dt = self.cfg.dt;
-        let h = 0.5 * dt;
-        let rotation = self.cfg.rotation;
-        let half_skin = 0.5 * self.cfg.skin;
-        let (lo, hi) = (self.cfg.lo, self.cfg.hi);
-        let p = &mut self.particles;
-        let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
-        let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
-        let x_build = &self.x_build;
-        x.par_iter_mut()
-            .zip(v.par_iter_mut())
-            .zip(w.par_iter_mut())
-            .zip(self.v_pred.par_iter_mut())
-            .zip(self.w_pred.par_iter_mut())
-            .enumerate()
-            .map(|(i, ((((x, v), w), vp), wp))| {
-                let kick = f[i] * (h / m[i]);
-                *v += kick;
-                *x += *v * dt;
-                *vp = *v + kick;
-                if rotation {
-                    let spin = t[i] * (h / ii[i]);
-                    *w += spin;
-                    *wp = *w + spin;
-                } else {
-                    *wp = *w;
-                }
-                // (No list build yet, or a state whose build positions are
-                // missing: rebuild.)
-                let moved = x_build
-                    .get(i)
-                    .is_none_or(|b| (*x - b).norm_squared() > half_skin * half_skin);
-                let inside = (0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k]);
-                (moved, !inside)
-            })
-            .reduce(|| (false, false), |a, b| (a.0 || b.0, a.1 || b.1))
-    }
-
-    /// Whether a particle moved more than half the skin since the last
-    /// list build.
-    fn moved_half_skin(&self) -> bool {
-        let half_skin = 0.5 * self.cfg.skin;
-        self.particles
-            .position
-            .par_iter()
-            .zip(self.x_build.par_iter())
-            .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin)
     }
 
     /// Run `n` steps. The loop runs on a worker of the current rayon pool,
