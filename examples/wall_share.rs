@@ -22,7 +22,7 @@ fn run(
 ) -> Result<(), Box<dyn std::error::Error>> {
     dem.run(warmup)?;
     let before = dem.timing();
-    let r0 = dem.stats().rebuilds;
+    let (r0, s0) = (dem.stats().rebuilds, dem.stats().sorts);
     let t = std::time::Instant::now();
     dem.run(steps)?;
     let wall = t.elapsed().as_secs_f64();
@@ -31,14 +31,15 @@ fn run(
     let total = 1e3 * wall / steps as f64;
     let walls = d(after.walls, before.walls);
     println!(
-        "{label:<34} {total:>7.3} ms/step: integrate {:.3}, lists {:.3}, pairs {:.3}, walls {walls:.3} ({:.1} %), sum {:.3}; {} wall contacts, {} list builds",
+        "{label:<34} {total:>7.3} ms/step: integrate {:.3}, lists {:.3}, pairs {:.3}, walls {walls:.3} ({:.1} %), sum {:.3}; {} wall contacts, {} list builds, {} re-sorts",
         d(after.integrate, before.integrate),
         d(after.lists, before.lists),
         d(after.pairs, before.pairs),
         100.0 * walls / total,
         d(after.sum, before.sum),
         dem.stats().wall_contacts,
-        dem.stats().rebuilds - r0
+        dem.stats().rebuilds - r0,
+        dem.stats().sorts - s0
     );
     Ok(())
 }

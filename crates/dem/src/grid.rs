@@ -80,11 +80,16 @@ impl CellGrid {
             self.head[c] = i as u32;
         }
         let this = &*self;
+        // Each worker appends the pairs of a contiguous run of particles to
+        // one vector (no vector per particle), each particle's own sorted;
+        // the runs are joined in order, so the list is the same for any
+        // thread count: sorted by (i, j).
         (0..n)
             .into_par_iter()
-            .flat_map_iter(|i| {
+            .with_min_len(512)
+            .fold(Vec::new, |mut mine: Vec<(u32, u32)>, i| {
+                let start = mine.len();
                 let c = this.coords(&x[i]);
-                let mut mine: Vec<(u32, u32)> = Vec::new();
                 for dz in -1i64..=1 {
                     for dy in -1i64..=1 {
                         for dx in -1i64..=1 {
@@ -106,9 +111,16 @@ impl CellGrid {
                         }
                     }
                 }
-                mine.sort_unstable();
-                mine.into_iter()
+                mine[start..].sort_unstable();
+                mine
             })
-            .collect()
+            .reduce(Vec::new, |mut a, mut b| {
+                if a.is_empty() {
+                    b
+                } else {
+                    a.append(&mut b);
+                    a
+                }
+            })
     }
 }

@@ -137,7 +137,12 @@ impl Dem {
             inc[fill[j as usize] as usize] = (k as u32, false);
             fill[j as usize] += 1;
         }
-        self.pair_out = vec![(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); new.len()];
+        // Every slot is written by the pair pass before the sum reads it:
+        // resized, not re-zeroed (14 MB a build for the full Wurster).
+        self.pair_out.resize(
+            new.len(),
+            (Vector3::zeros(), Vector3::zeros(), Vector3::zeros()),
+        );
         self.pairs = new;
         self.hist = hist;
         self.inc_start = count;
