@@ -55,17 +55,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         None => None,
     };
-    let restore = || -> Result<Simulation, Box<dyn std::error::Error>> {
-        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+    // The other scene's nozzle momentum in place of the checkpoint's (the
+    // body force is built from the scene, not checkpointed).
+    let swap = |sim: &mut Simulation| {
         if let (Some(other), Some(gas)) = (&momentum, sim.engine.gas_mut()) {
             for component in gas.body_force.iter_mut() {
                 component.iter_mut().for_each(|f| *f = 0.0);
             }
             other.add_nozzle_momentum(gas);
-            for _ in 0..intervals {
-                sim.step()?;
-            }
         }
+    };
+    // With a swap, the gas adjusts once; every variant starts from that
+    // state (a restart is bit-identical).
+    let bytes = if momentum.is_some() {
+        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        swap(&mut sim);
+        for _ in 0..intervals {
+            sim.step()?;
+        }
+        checkpoint::to_bytes(&sim)
+    } else {
+        bytes
+    };
+    let restore = || -> Result<Simulation, Box<dyn std::error::Error>> {
+        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        swap(&mut sim);
         Ok(sim)
     };
     let mut all = restore()?;

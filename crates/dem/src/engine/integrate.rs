@@ -48,15 +48,4 @@ impl Dem {
             })
             .reduce(|| (false, false), |a, b| (a.0 || b.0, a.1 || b.1))
     }
-
-    /// Whether a particle moved more than half the skin since the last
-    /// list build.
-    pub(super) fn moved_half_skin(&self) -> bool {
-        let half_skin = 0.5 * self.cfg.skin;
-        self.particles
-            .position
-            .par_iter()
-            .zip(self.x_build.par_iter())
-            .any(|(a, b)| (a - b).norm_squared() > half_skin * half_skin)
-    }
 }

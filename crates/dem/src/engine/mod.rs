@@ -494,12 +494,12 @@ impl Dem {
             }
             self.check_bounds()?;
         }
-        // A removal re-ordered the particles (and rebuilt the lists): the
-        // predictions follow them, and the displacement since that build is
-        // measured again.
+        // A removal re-ordered the particles and rebuilt the lists at the
+        // present positions: the predictions follow them, and nothing has
+        // moved since that build.
         let moved = if self.last_order.is_some() {
             self.predict();
-            self.moved_half_skin()
+            false
         } else {
             moved
         };
