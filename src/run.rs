@@ -15,7 +15,7 @@ use serde_json::Value;
 
 use crate::checkpoint;
 use crate::error::SceneError;
-use crate::output::{Output, series};
+use crate::output::Output;
 use crate::scene::Scene;
 use crate::simulation::Simulation;
 
@@ -225,11 +225,7 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
             return Err(blow_up(&sim, why, &ckpt_path, &out));
         }
         if sim.time >= next_row - half {
-            out.rows.push(series::observe(
-                &sim,
-                wall.elapsed().as_secs_f64(),
-                rate(&sim),
-            ));
+            out.observe(&sim, wall.elapsed().as_secs_f64(), rate(&sim));
             sim.record_heat();
             next_row += every;
         }
@@ -239,7 +235,7 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
         }
         if sim.time >= next_ckpt - half {
             checkpoint::write(&sim, &ckpt_path)?;
-            out.write_series()?;
+            out.write_series(&sim)?;
             out.write_heat_tables(&sim)?;
             next_ckpt += ckpt_every;
         }
@@ -326,7 +322,7 @@ fn check_limits(sim: &Simulation) -> Option<String> {
 }
 
 fn blow_up(sim: &Simulation, why: String, ckpt: &Path, out: &Output) -> SceneError {
-    let _ = out.write_series();
+    let _ = out.write_series(sim);
     let kept = if ckpt.exists() {
         format!("; the last good checkpoint is {}", ckpt.display())
     } else {

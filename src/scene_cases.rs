@@ -16,6 +16,12 @@
 //!   vapour in the gas + vapour out + overspray and refused, and enthalpy
 //!   in = out + held, every gas step, to round-off (the worst step over the
 //!   run's throughput).
+//! - `spray-apparatus-contrast` ([`contrast`]): the quick scenes restored
+//!   at their statistics start and run through a window: the Wurster's
+//!   residence per pass and per wetted particle narrower than the
+//!   top-spray's.
+
+mod contrast;
 
 use std::time::Instant;
 
@@ -58,6 +64,12 @@ pub fn cases() -> Vec<Case> {
             name: "hmt-energy-balance",
             description: "enthalpy in (plate, nozzle, suspension) = out + held in gas, particles and films, every gas step, to round-off (tiny Wurster with heat)",
             run: hmt_energy,
+            sweep: None,
+        },
+        Case {
+            name: "spray-apparatus-contrast",
+            description: "quick Wurster and top-spray from their statistics start: the Wurster's pass-time and wetted-residence CVs a stated fraction of the top-spray's (the paper's Figs. 5-6)",
+            run: contrast::run,
             sweep: None,
         },
     ]

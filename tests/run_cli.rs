@@ -47,6 +47,10 @@ fn tiny_run_writes_its_outputs_and_restarts() {
         "pass_durations.csv",
         "rtd.png",
         "timeseries.png",
+        "coating_cv.png",
+        "passes.png",
+        "jet_axis.csv",
+        "jet_axis.png",
         "particles.pvd",
         "gas.pvd",
         "particles_0000.vtp",
@@ -60,6 +64,24 @@ fn tiny_run_writes_its_outputs_and_restarts() {
     let s = summary(&dir);
     assert_eq!(s["particles"], 300);
     assert!(s["liquid_imbalance_kg"].as_f64().unwrap().abs() < 1e-15);
+    // The spray study's entries: every particle counted once in the
+    // passes histogram, quantiles in order, a speed in the zone.
+    let hist: u64 = s["passes_histogram"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    assert_eq!(hist, 300);
+    let q: Vec<f64> = s["pass_duration_p10_p50_p90_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert!(q[0] <= q[1] && q[1] <= q[2], "{q:?}");
+    assert!(s["mean_spray_zone_speed_m_s"].as_f64().unwrap() > 0.0);
+    assert!(s.get("injection_depth_m").is_some());
     assert!(s["max_gas_balance_residual"].as_f64().unwrap() < 1e-6);
     let series = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
     assert!(series.lines().count() >= 4, "{series}");
@@ -124,6 +146,13 @@ fn tiny_run_writes_its_outputs_and_restarts() {
     assert_eq!(ta[..tb.len() - 1], tb[..tb.len() - 1], "earlier rows lost");
     assert!(ta.windows(2).all(|w| w[1] > w[0]), "rows repeated: {ta:?}");
     assert!(*ta.last().unwrap() > 0.0059, "{ta:?}");
+    // The jet profile likewise: one block of layers per row, in order.
+    let jet = std::fs::read_to_string(dir.join("jet_axis.csv")).unwrap();
+    let mut jt: Vec<f64> = times(&jet);
+    let layers = jt.iter().filter(|t| **t == jt[0]).count();
+    assert_eq!(jt.len(), layers * ta.len(), "{jet}");
+    jt.dedup();
+    assert_eq!(jt, ta, "jet rows against the series");
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_dir_all(&more);
 }
@@ -301,4 +330,65 @@ print("cell arrays", sorted(g.CellData.keys()))
         assert!(t.contains(a), "{a} missing: {t}");
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `duration = 0` runs the start-up only and ends with a checkpoint at the
+/// statistics start; a run from it has statistics of its own window only
+/// (what `spray-apparatus-contrast` and the sensitivity runs start from).
+#[test]
+fn startup_only_run_ends_at_the_statistics_start() {
+    let text_in = std::fs::read_to_string("tests/data/tiny_wurster.toml").unwrap();
+    assert!(text_in.contains("startup = 0.0\n"));
+    let scene = temp("startup-only.toml");
+    std::fs::write(
+        &scene,
+        text_in.replace("startup = 0.0\n", "startup = 0.002\n"),
+    )
+    .unwrap();
+    let sc = scene.to_str().unwrap();
+    let dir = temp("startup-only");
+    let o = granflow(&[
+        "run",
+        sc,
+        "--duration",
+        "0",
+        "--out",
+        dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&dir);
+    assert!(
+        (s["coupled_time_s"].as_f64().unwrap() - 0.002).abs() < 1e-9,
+        "{s}"
+    );
+    assert_eq!(s["statistics_time_s"].as_f64().unwrap(), 0.0);
+    let more = temp("startup-only-more");
+    let ck = dir.join("checkpoint.ckpt");
+    let o = granflow(&[
+        "run",
+        sc,
+        "--restart",
+        ck.to_str().unwrap(),
+        "--out",
+        more.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&more);
+    assert!(
+        (s["statistics_time_s"].as_f64().unwrap() - 0.004).abs() < 1e-9,
+        "{s}"
+    );
+    let hist: u64 = s["passes_histogram"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    assert_eq!(hist, 300);
+    for d in [&dir, &more] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+    let _ = std::fs::remove_file(&scene);
 }

@@ -9,14 +9,22 @@
 //!   successive entries into the draft tube and into the spray zone) and
 //!   `pass_durations.csv`;
 //! - `rtd.png` (as the paper's Figs. 5 and 6) and `timeseries.png`;
+//! - `coating_cv.png` (the coating CV against time) and `passes.png` (the
+//!   cycle-time, per-pass and passes-per-particle distributions), see
+//!   [`study`];
+//! - Wurster scenes: `jet_axis.csv` and `jet_axis.png`, the jet on the
+//!   nozzle axis for the injection depth ([`jet`]);
 //! - `particles_NNNN.vtp`, `gas_NNNN.vti` every `output.vtk_every` seconds
 //!   with `particles.pvd` and `gas.pvd` ([`vtk`]);
 //! - `summary.json`: the run's numbers (circulation, RTD, balances, speed);
 //! - `settled.ckpt` and `checkpoint.ckpt` (see [`crate::checkpoint`]).
 
 pub mod heat_plots;
+pub mod jet;
 pub mod plot;
 pub mod series;
+pub mod study;
+mod study_plots;
 pub mod vtk;
 
 use std::fmt::Write as _;
@@ -44,6 +52,8 @@ pub struct Output {
     pub dir: PathBuf,
     /// Time series rows so far.
     pub rows: Vec<Observation>,
+    /// The jet profile at each row (Wurster scenes), see [`jet`].
+    pub jet: Vec<jet::JetSample>,
     particle_files: Vec<(f64, String)>,
     gas_files: Vec<(f64, String)>,
 }
@@ -93,6 +103,7 @@ impl Output {
         Ok(Self {
             dir,
             rows: Vec::new(),
+            jet: Vec::new(),
             particle_files: Vec::new(),
             gas_files: Vec::new(),
         })
@@ -111,7 +122,20 @@ impl Output {
             .filter_map(Observation::parse)
             .filter(|r| r.time < time - 1e-9)
             .collect();
+        if let Ok(text) = std::fs::read_to_string(self.dir.join("jet_axis.csv")) {
+            self.jet = jet::parse(&text);
+            self.jet.retain(|j| j.time < time - 1e-9);
+        }
         self.rows.len()
+    }
+
+    /// Observe the simulation now: a time-series row and the jet profile.
+    pub fn observe(&mut self, sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) {
+        self.rows
+            .push(series::observe(sim, wall_s, particle_steps_per_s));
+        if let Some(j) = jet::sample(sim) {
+            self.jet.push(j);
+        }
     }
 
     /// Write a file into the folder atomically.
@@ -119,15 +143,22 @@ impl Output {
         write_file(&self.dir, name, bytes)
     }
 
-    /// `timeseries.csv` of the rows so far.
-    pub fn write_series(&self) -> Result<(), SceneError> {
+    /// `timeseries.csv` of the rows so far, and `jet_axis.csv` of the jet
+    /// profiles (Wurster scenes).
+    pub fn write_series(&self, sim: &Simulation) -> Result<(), SceneError> {
         let mut s = String::from(Observation::HEADER);
         s.push('\n');
         for r in &self.rows {
             s.push_str(&r.csv());
             s.push('\n');
         }
-        self.write("timeseries.csv", s.as_bytes())
+        self.write("timeseries.csv", s.as_bytes())?;
+        match jet::layers(sim) {
+            Some((dz, _)) if !self.jet.is_empty() => {
+                self.write("jet_axis.csv", jet::csv(&self.jet, dz).as_bytes())
+            }
+            _ => Ok(()),
+        }
     }
 
     /// One VTK frame of particles (and gas), and the `.pvd` collections.
@@ -148,7 +179,7 @@ impl Output {
 
     /// The end-of-run files: residence and cycle tables, plots, summary.
     pub fn finish(&self, sim: &Simulation, wall_s: f64, rate: f64) -> Result<Value, SceneError> {
-        self.write_series()?;
+        self.write_series(sim)?;
         let stats_time = (sim.time - sim.scene.scene.startup).max(0.0);
         let mut summary = Map::new();
         summary.insert("scene".into(), json!(sim.scene.scene.name));
@@ -333,6 +364,7 @@ impl Output {
             );
         }
         self.write("cycle_times.csv", cycles.as_bytes())?;
+        study::finish(sim, &self.rows, &self.jet, &self.dir, &mut summary)?;
         self.finish_heat(sim, &mut summary)?;
         if sim.scene.output.plots && !self.rows.is_empty() {
             plot::series_png(

@@ -39,6 +39,10 @@ pub struct Observation {
     /// so far (the coating CV; 0 before any deposition; NaN in a row kept
     /// from a run that did not record it).
     pub coating_cv: f64,
+    /// Mean speed of the particles in the spray zone at its last sample
+    /// (m/s; 0 with none inside; NaN in a row kept from a run that did not
+    /// record it).
+    pub zone_speed: f64,
     /// Relative residual of the last gas step's volume balance.
     pub gas_residual: f64,
     /// Gas sub-steps of the last step.
@@ -53,12 +57,12 @@ pub struct Observation {
 
 impl Observation {
     /// The CSV header.
-    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s,coating_cv";
+    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s,coating_cv,spray_zone_speed_m_s";
 
     /// The row.
     pub fn csv(&self) -> String {
         format!(
-            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e},{:.5}",
+            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e},{:.5},{:.5}",
             self.time,
             self.pressure_drop,
             self.dp_over_weight,
@@ -77,18 +81,20 @@ impl Observation {
             self.pressure_iterations,
             self.wall_s,
             self.particle_steps_per_s,
-            self.coating_cv
+            self.coating_cv,
+            self.zone_speed
         )
     }
 }
 
 impl Observation {
     /// A row of `timeseries.csv` read back (a restart into the same folder
-    /// keeps the rows before it; a row of the layout before the coating CV
-    /// column keeps a NaN there); `None` for a line of another layout.
+    /// keeps the rows before it; a row of a layout before the coating CV
+    /// or the spray-zone speed column keeps a NaN there); `None` for a line
+    /// of another layout.
     pub fn parse(line: &str) -> Option<Self> {
         let v: Vec<&str> = line.split(',').collect();
-        if v.len() != 18 && v.len() != 19 {
+        if !(18..=20).contains(&v.len()) {
             return None;
         }
         let f = |k: usize| v[k].trim().parse::<f64>().ok();
@@ -112,7 +118,8 @@ impl Observation {
             pressure_iterations: u(15)?,
             wall_s: f(16)?,
             particle_steps_per_s: f(17)?,
-            coating_cv: if v.len() == 19 { f(18)? } else { f64::NAN },
+            coating_cv: if v.len() >= 19 { f(18)? } else { f64::NAN },
+            zone_speed: if v.len() >= 20 { f(19)? } else { f64::NAN },
         })
     }
 }
@@ -173,6 +180,16 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
                 granflow_spray::stats::coefficient_of_variation(&s.deposited),
             )
         });
+    let (mut zone_n, mut zone_v) = (0usize, 0.0);
+    if let Some(s) = &sim.spray {
+        let inside = s.tracker.inside();
+        for (id, v) in p.id.iter().zip(&p.velocity) {
+            if inside.get(*id as usize).copied().unwrap_or(false) {
+                zone_n += 1;
+                zone_v += v.norm();
+            }
+        }
+    }
     Observation {
         time: sim.time,
         pressure_drop: dp,
@@ -196,6 +213,11 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
         deposited,
         overspray,
         coating_cv,
+        zone_speed: if zone_n > 0 {
+            zone_v / zone_n as f64
+        } else {
+            0.0
+        },
         gas_residual: residual,
         substeps: sim.last.substeps,
         pressure_iterations: sim.last.pressure_iterations,
@@ -209,12 +231,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn rows_read_back_with_and_without_the_coating_cv() {
+    fn rows_read_back_in_every_layout() {
         let row = Observation {
             time: 0.25,
             in_spray_zone: 3,
             deposited: 1.5e-6,
             coating_cv: 2.125,
+            zone_speed: 1.75,
             substeps: 1,
             pressure_iterations: 7,
             ..Default::default()
@@ -222,15 +245,15 @@ mod tests {
         let line = row.csv();
         let back = Observation::parse(&line).expect("its own row");
         assert_eq!(back.coating_cv, 2.125);
+        assert_eq!(back.zone_speed, 1.75);
         assert_eq!(back.in_spray_zone, 3);
-        // The layout before the column: kept, the CV not recorded.
-        let old = line.rsplit_once(',').expect("columns").0;
-        assert!(
-            Observation::parse(old)
-                .expect("old row")
-                .coating_cv
-                .is_nan()
-        );
+        // The layouts before the columns: kept, the new values not recorded.
+        let before_speed = line.rsplit_once(',').expect("columns").0;
+        let old = Observation::parse(before_speed).expect("row without speed");
+        assert!(old.zone_speed.is_nan() && old.coating_cv == 2.125);
+        let before_cv = before_speed.rsplit_once(',').expect("columns").0;
+        let older = Observation::parse(before_cv).expect("row without the CV");
+        assert!(older.coating_cv.is_nan() && older.zone_speed.is_nan());
         assert_eq!(
             Observation::HEADER.split(',').count(),
             line.split(',').count()

@@ -75,7 +75,9 @@ pub struct SceneSection {
     #[serde(default = "d_seed")]
     pub seed: u64,
     /// Simulated time after the start-up, over which the statistics are
-    /// taken (s).
+    /// taken (s); 0 runs the start-up only and ends with a checkpoint at
+    /// the statistics start (variants of a scene can then start from one
+    /// established circulation).
     pub duration: f64,
     /// Coupled time before the statistics start (s): the circulation or
     /// bubbling establishes itself.

@@ -49,7 +49,7 @@ impl Scene {
 
     fn validate_scene(&self) -> Result<(), SceneError> {
         let s = &self.scene;
-        above("scene.duration", s.duration, 0.0, 1e5, "s")?;
+        range("scene.duration", s.duration, 0.0, 1e5, "s")?;
         range("scene.startup", s.startup, 0.0, 1e5, "s")?;
         above("scene.dem_dt", s.dem_dt, 0.0, 1e-3, "s")?;
         above("scene.gas_dt", s.gas_dt, 0.0, 1.0, "s")?;

@@ -1,0 +1,155 @@
+//! The book's table against the paper's spray study: for pairs of runs
+//! (a Wurster and a top-spray `summary.json` of `granflow run`, under a
+//! label), the numbers the paper reports (Figs. 5 and 6 and its text)
+//! beside granflow's, read from the summaries as the runs wrote them.
+//!
+//! `cargo run --release --example paper_table -- LABEL WURSTER.summary.json TOP_SPRAY.summary.json [LABEL W T ...]`
+
+use serde_json::Value;
+
+/// One row: the quantity, the paper's value as text, and how to read
+/// granflow's from a (Wurster, top-spray) pair of summaries.
+type Reader = fn(&Value, &Value) -> Option<String>;
+
+fn f(v: &Value, key: &str) -> Option<f64> {
+    v.get(key)?.as_f64()
+}
+
+fn ms(x: f64) -> String {
+    format!("{:.1}", x * 1e3)
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1} %", x * 1e2)
+}
+
+fn rows() -> Vec<(&'static str, &'static str, Reader)> {
+    vec![
+        ("Wurster: first peak of the RTD (ms)", "22", |w, _| {
+            let p = w.get("rtd_peaks_s")?.as_array()?;
+            Some(ms(p.first()?.as_f64()?))
+        }),
+        ("Wurster: further peaks (ms)", "multiples of 22", |w, _| {
+            let p = w.get("rtd_peaks_s")?.as_array()?;
+            let rest: Vec<String> = p
+                .iter()
+                .skip(1)
+                .filter_map(|x| x.as_f64())
+                .map(ms)
+                .collect();
+            Some(if rest.is_empty() {
+                "none above 2 % of the particles".into()
+            } else {
+                rest.join(", ")
+            })
+        }),
+        (
+            "Wurster: median residence per pass (ms)",
+            "22 (one pass)",
+            |w, _| {
+                Some(ms(
+                    w.get("pass_duration_p10_p50_p90_s")?.as_array()?[1].as_f64()?
+                ))
+            },
+        ),
+        (
+            "Wurster: mean particle speed in the spray zone (m/s)",
+            "about 2 (45 mm / 22 ms)",
+            |w, _| Some(format!("{:.2}", f(w, "mean_spray_zone_speed_m_s")?)),
+        ),
+        ("Wurster: injection depth (mm)", "about 45", |w, _| {
+            Some(match w.get("injection_depth_m")?.as_f64() {
+                Some(d) => format!("{:.1}", d * 1e3),
+                None => "no crossing".into(),
+            })
+        }),
+        ("Wurster: unwetted fraction", "not stated", |w, _| {
+            Some(pct(f(w, "unwetted_fraction")?))
+        }),
+        ("top-spray: unwetted fraction", "about 30 %", |_, t| {
+            Some(pct(f(t, "unwetted_fraction")?))
+        }),
+        (
+            "top-spray: largest fraction of the time in the zone",
+            "about 5 %",
+            |_, t| Some(pct(f(t, "max_fraction_of_time")?)),
+        ),
+        (
+            "residence-time CV (all particles), Wurster / top-spray",
+            "narrow / wide",
+            |w, t| {
+                Some(format!(
+                    "{:.2} / {:.2}",
+                    f(w, "residence_cv")?,
+                    f(t, "residence_cv")?
+                ))
+            },
+        ),
+        (
+            "coating CV at the end, Wurster / top-spray",
+            "not reported",
+            |w, t| {
+                Some(format!(
+                    "{:.2} / {:.2}",
+                    f(w, "coating_cv")?,
+                    f(t, "coating_cv")?
+                ))
+            },
+        ),
+        (
+            "statistics time (s), Wurster / top-spray",
+            "5 / 5",
+            |w, t| {
+                Some(format!(
+                    "{:.2} / {:.2}",
+                    f(w, "statistics_time_s")?,
+                    f(t, "statistics_time_s")?
+                ))
+            },
+        ),
+        ("particles", "45,000", |w, t| {
+            Some(format!("{} / {}", f(w, "particles")?, f(t, "particles")?))
+        }),
+        ("wall time (h), Wurster / top-spray", "", |w, t| {
+            Some(format!(
+                "{:.2} / {:.2}",
+                f(w, "wall_s")? / 3600.0,
+                f(t, "wall_s")? / 3600.0
+            ))
+        }),
+    ]
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.is_empty() || !args.len().is_multiple_of(3) {
+        return Err(
+            "give LABEL WURSTER.summary.json TOP_SPRAY.summary.json, one triple per column".into(),
+        );
+    }
+    let read = |p: &str| -> Result<Value, Box<dyn std::error::Error>> {
+        Ok(serde_json::from_str(&std::fs::read_to_string(p)?)?)
+    };
+    let mut cols = Vec::new();
+    for c in args.chunks(3) {
+        cols.push((c[0].clone(), read(&c[1])?, read(&c[2])?));
+    }
+    print!("| quantity | paper |");
+    for (label, _, _) in &cols {
+        print!(" {label} |");
+    }
+    println!();
+    print!("|---|---|");
+    for _ in &cols {
+        print!("---|");
+    }
+    println!();
+    for (name, paper, read) in rows() {
+        print!("| {name} | {paper} |");
+        for (_, w, t) in &cols {
+            print!(" {} |", read(w, t).unwrap_or_else(|| "not recorded".into()));
+        }
+        println!();
+    }
+    Ok(())
+}

@@ -1,0 +1,155 @@
+//! `spray-apparatus-contrast`: the paper's qualitative result on the quick
+//! scenes, every CI run. Both quick scenes (6,000 particles, the paper's
+//! apparatus scaled laterally) are restored from checkpoints at their
+//! statistics start (0.5 s: the Wurster circulating, the top-spray bed
+//! bubbling; `tests/data/contrast/`, made by `granflow run` of the shipped
+//! scenes, see `tests/data/contrast/README.md`) and run on through a
+//! window of spray-zone statistics here, with the engine under test. The
+//! Wurster's jet carries each particle through the zone at the tube's
+//! speed, so its residence per pass and its residence per wetted particle
+//! are narrow; in the top-spray bed the particles wander in and out of
+//! the zone, and both are wide (the paper's Figs. 5 and 6).
+//!
+//! The checkpoints hold no statistics (they are taken at the statistics
+//! start): everything compared is computed in the window.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use granflow_spray::stats::coefficient_of_variation;
+use granflow_verify::{Options, Quantity};
+
+use super::{TOP_SPRAY_QUICK, WURSTER_QUICK, failed};
+use crate::checkpoint;
+use crate::scene::Scene;
+
+const CASE: &str = "spray-apparatus-contrast";
+
+/// Statistics window after the restart (s): 0.1 s gives the Wurster about
+/// 300 completed passes (its quick run enters the tube about 3,400 times
+/// a second and half of the entries pass the zone) and costs about a
+/// minute per scene on 2 cores.
+const WINDOW: f64 = 0.1;
+
+/// The spray-zone statistics of one scene's window.
+#[derive(Debug, Clone, Copy)]
+pub struct Window {
+    /// Completed passes.
+    pub passes: usize,
+    /// CV of the residence per pass.
+    pub pass_cv: f64,
+    /// Median residence per pass (s).
+    pub pass_median: f64,
+    /// Particles wetted in the window.
+    pub wetted: usize,
+    /// CV of the residence time over the wetted particles.
+    pub wetted_cv: f64,
+    /// Particles.
+    pub particles: usize,
+    /// Wall time of the window (s).
+    pub wall_s: f64,
+}
+
+/// Where the checkpoints are: beside the crate's sources.
+fn data(file: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/contrast")
+        .join(file)
+}
+
+/// Restore `ckpt` into the scene of `text` and run `window` seconds.
+pub fn window(text: &str, name: &str, ckpt: &str, window: f64) -> Result<Window, String> {
+    let t = Instant::now();
+    let scene = Scene::load(text, name).map_err(|e| e.to_string())?;
+    let mut sim = checkpoint::read(&data(ckpt), scene).map_err(|e| e.to_string())?;
+    let start = sim.time;
+    let interval = sim.scene.interval() as f64 * sim.scene.scene.dem_dt;
+    if (start - sim.scene.scene.startup).abs() > 0.5 * interval {
+        return Err(format!(
+            "{ckpt}: at t = {start} s, not at the statistics start {} s",
+            sim.scene.scene.startup
+        ));
+    }
+    while sim.time < start + window - 0.5 * interval {
+        sim.step().map_err(|e| e.to_string())?;
+    }
+    let s = sim.spray.as_ref().ok_or("no spray zone")?;
+    let tr = &s.tracker;
+    let passes = tr.pass_durations();
+    let wet: Vec<f64> = tr
+        .total_times()
+        .iter()
+        .copied()
+        .filter(|x| *x > 0.0)
+        .collect();
+    Ok(Window {
+        passes: passes.len(),
+        pass_cv: coefficient_of_variation(passes),
+        pass_median: crate::output::study::quantile(passes, 0.5),
+        wetted: wet.len(),
+        wetted_cv: coefficient_of_variation(&wet),
+        particles: tr.len(),
+        wall_s: t.elapsed().as_secs_f64(),
+    })
+}
+
+pub(super) fn run(_: &Options) -> Vec<Quantity> {
+    let t = Instant::now();
+    let w = window(
+        WURSTER_QUICK,
+        "wurster-quick",
+        "wurster_quick-0.5.ckpt",
+        WINDOW,
+    );
+    let s = window(
+        TOP_SPRAY_QUICK,
+        "top-spray-quick",
+        "top_spray_quick-0.5.ckpt",
+        WINDOW,
+    );
+    let (w, s) = match (w, s) {
+        (Ok(w), Ok(s)) => (w, s),
+        (Err(e), _) => return failed(CASE, "wurster-quick", e),
+        (_, Err(e)) => return failed(CASE, "top-spray-quick", e),
+    };
+    let wall = t.elapsed().as_secs_f64();
+    let params = |q: Quantity| {
+        q.param("window_s", WINDOW)
+            .param("wurster_passes", w.passes)
+            .param("top_spray_passes", s.passes)
+            .param("wurster_wetted", w.wetted)
+            .param("top_spray_wetted", s.wetted)
+            .param("particles", w.particles)
+            .param("wurster_wall_s", w.wall_s)
+            .param("top_spray_wall_s", s.wall_s)
+    };
+    vec![
+        params(Quantity::absolute(
+            CASE,
+            "pass-time CV, Wurster over top-spray",
+            0.0,
+            w.pass_cv / s.pass_cv,
+            PASS_RATIO,
+            wall,
+        ))
+        .param("wurster_pass_cv", w.pass_cv)
+        .param("top_spray_pass_cv", s.pass_cv)
+        .param("wurster_median_pass_s", w.pass_median)
+        .param("top_spray_median_pass_s", s.pass_median),
+        params(Quantity::absolute(
+            CASE,
+            "residence CV of the wetted, Wurster over top-spray",
+            0.0,
+            w.wetted_cv / s.wetted_cv,
+            WETTED_RATIO,
+            wall,
+        ))
+        .param("wurster_wetted_cv", w.wetted_cv)
+        .param("top_spray_wetted_cv", s.wetted_cv),
+    ]
+}
+
+/// The bound on the Wurster's pass-time CV over the top-spray's.
+const PASS_RATIO: f64 = 0.6;
+/// The bound on the Wurster's wetted-residence CV over the top-spray's.
+const WETTED_RATIO: f64 = 0.6;
