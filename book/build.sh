@@ -47,6 +47,9 @@ for scene in wurster top_spray wurster_quick top_spray_quick top_spray_hmt; do
 done
 target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs.md"
+target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
+  book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json > "$tmp/paper.md"
+mv "$tmp/paper.md" "$gen/paper_table.md"
 mdbook build book
 # Every chapter loaded in headless Chromium: no raw TeX may be left in what
 # a reader sees (skipped, and said, where Chromium is not installed).

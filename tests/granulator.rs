@@ -258,3 +258,19 @@ mod parser_never_panics {
         }
     }
 }
+
+/// A checkpoint with more particles in the spray zone than bytes after
+/// the count restores (the count was read as a length and checked
+/// against the bytes left: the quick top-spray's checkpoint at 0.5 s,
+/// 1,706 particles in the zone and 10 bytes after, was refused).
+#[test]
+fn many_particles_in_the_zone_restore() {
+    let scene = tiny();
+    let mut s = settled(scene.clone());
+    run(&mut s, 2);
+    let n = 1usize << 40;
+    s.spray.as_mut().expect("spray").in_zone = n;
+    let bytes = checkpoint::to_bytes(&s);
+    let back = checkpoint::from_bytes(&bytes, scene, "zone.ckpt").expect("restores");
+    assert_eq!(back.spray.as_ref().expect("spray").in_zone, n);
+}

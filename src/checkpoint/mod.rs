@@ -484,7 +484,11 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
                 overspray: r.f64("overspray")?,
                 refused_lost: r.f64("refused")?,
             };
-            let in_zone = r.len(0, "in zone")?;
+            // A count, not the length of what follows: read as a number
+            // (checked against the bytes left, a top-spray checkpoint with
+            // more particles in the zone than bytes after it was refused).
+            let in_zone = usize::try_from(r.u64("in zone")?)
+                .map_err(|_| ReadError("in zone: count too large".into()))?;
             Some((t, dep, totals, in_zone))
         } else {
             None

@@ -6,14 +6,22 @@
 //! time-series row into `jet_axis.csv`.
 //!
 //! The injection depth is read from the profiles averaged over the
-//! statistics window (after `scene.startup`): the height above the tip
-//! where the time-averaged gas velocity on the axis has fallen to the
-//! particles' time-averaged mean velocity at that height (linear between
-//! layer centres). Above it the particles are no longer driven by the
-//! jet's excess momentum, only carried by the tube's gas. The particle
-//! mean is over the bore's cross-section, so it is lower than what the
-//! particles on the axis reach; the depth it gives is an upper bound of
-//! the depth a centre-line particle mean would give.
+//! statistics window (after `scene.startup`). The definition the issue
+//! proposed, the height where the gas on the axis has slowed to the
+//! particles' mean velocity, has no answer in these scenes: the tube
+//! carries the plate's inner-zone air at about 10 m/s on its whole length
+//! and the particles, whose terminal velocity is 11.5 m/s, rise at
+//! 0.3-1.2 m/s through it, so the two never meet inside the tube (the
+//! crossing is still computed and reported where it exists). What the
+//! paper's "momentum of the jet is quickly transferred" describes is the
+//! jet's *excess* over the tube's flow dying out, so granflow reports:
+//!
+//! - the background `u_b`: the mean axial gas velocity on the axis over
+//!   the layers in the tube's upper half, where the jet has merged;
+//! - the peak excess `e_max = max (u - u_b)` and its height;
+//! - the **injection depth**: the first height above the peak where the
+//!   excess has fallen to 10 % of `e_max` (linear between layer centres),
+//!   and the half-decay height (50 %), both measured from the tip.
 
 use std::fmt::Write as _;
 
@@ -166,11 +174,59 @@ pub fn average(samples: &[JetSample], from: f64) -> Option<(Vec<f64>, Vec<f64>)>
     Some((gas, particles))
 }
 
-/// The injection depth (m above the tip) of an averaged profile with layer
-/// height `dz`: the first crossing, going up, of the gas velocity down to
-/// the particles' (linear between the layer centres); `None` if the gas
-/// stays faster or a layer on the way has no particles.
-pub fn injection_depth(gas: &[f64], particles: &[f64], dz: f64) -> Option<f64> {
+/// The jet's decay of an averaged profile (heights above the tip, m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decay {
+    /// The tube's axial gas velocity on the axis away from the jet (m/s).
+    pub background: f64,
+    /// The jet's largest excess over it (m/s).
+    pub peak_excess: f64,
+    /// Where that is (m).
+    pub peak_height: f64,
+    /// The excess down to half the peak (m).
+    pub half_decay: Option<f64>,
+    /// The excess down to a tenth of the peak: the injection depth (m).
+    pub injection_depth: Option<f64>,
+}
+
+/// The first height above layer `from` where `values` fall to `level`
+/// (linear between layer centres of height `dz`).
+fn falls_to(values: &[f64], from: usize, level: f64, dz: f64) -> Option<f64> {
+    let z = |k: usize| (k as f64 + 0.5) * dz;
+    (from + 1..values.len()).find_map(|k| {
+        let (a, b) = (values[k - 1], values[k]);
+        (b <= level).then(|| z(k - 1) + dz * (a - level) / (a - b))
+    })
+}
+
+/// The decay of the averaged gas profile `gas` (layers of height `dz`
+/// from the tip) against the background of the layers from
+/// `background_from` on; `None` if there are no such layers or the jet
+/// has no excess over it.
+pub fn decay(gas: &[f64], dz: f64, background_from: usize) -> Option<Decay> {
+    let upper = gas.get(background_from..).filter(|u| !u.is_empty())?;
+    let background = upper.iter().sum::<f64>() / upper.len() as f64;
+    let excess: Vec<f64> = gas.iter().map(|u| u - background).collect();
+    let (k, &peak) = excess
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    if peak <= 0.0 {
+        return None;
+    }
+    Some(Decay {
+        background,
+        peak_excess: peak,
+        peak_height: (k as f64 + 0.5) * dz,
+        half_decay: falls_to(&excess, k, 0.5 * peak, dz),
+        injection_depth: falls_to(&excess, k, 0.1 * peak, dz),
+    })
+}
+
+/// The first crossing, going up, of the gas velocity down to the
+/// particles' (m above the tip, linear between the layer centres); `None`
+/// if the gas stays faster or a layer on the way has no particles.
+pub fn crossing(gas: &[f64], particles: &[f64], dz: f64) -> Option<f64> {
     let mut prev: Option<(f64, f64)> = None;
     for (k, (g, p)) in gas.iter().zip(particles).enumerate() {
         if p.is_nan() {
@@ -198,20 +254,56 @@ mod tests {
     /// the crossing where 2/z = z, at sqrt 2 (in layer units), reached
     /// by the linear interpolation to within its error on that grid.
     #[test]
-    fn depth_is_the_crossing_of_the_two_profiles() {
+    fn crossing_of_the_two_profiles() {
         let dz = 0.01;
         let z: Vec<f64> = (0..40).map(|k| (k as f64 + 0.5) * dz).collect();
         let gas: Vec<f64> = z.iter().map(|z| 2.0 * dz / z * 10.0).collect();
         let par: Vec<f64> = z.iter().map(|z| z / dz * 10.0).collect();
-        let d = injection_depth(&gas, &par, dz).expect("crossing");
+        let d = crossing(&gas, &par, dz).expect("crossing");
         // Exact crossing: 20 dz / z = 10 z / dz, z = sqrt(2) dz. The
         // chord between z = 0.5 and 1.5 dz of the difference (convex in
         // z) crosses zero within a fifth of a layer of it.
         assert!((d - 2f64.sqrt() * dz).abs() < 0.2 * dz, "{d}");
         // The gas never slower: no depth.
-        assert_eq!(injection_depth(&[5.0, 4.0], &[1.0, 2.0], dz), None);
+        assert_eq!(crossing(&[5.0, 4.0], &[1.0, 2.0], dz), None);
         // A layer without particles before the crossing: no depth.
-        assert_eq!(injection_depth(&[5.0, 1.0], &[f64::NAN, 2.0], dz), None);
+        assert_eq!(crossing(&[5.0, 1.0], &[f64::NAN, 2.0], dz), None);
+    }
+
+    /// An exponential excess `e0 exp(-(z - z0) / l)` over a uniform
+    /// background: the background recovered, the half-decay at
+    /// `z0 + l ln 2` and the depth at `z0 + l ln 10`, to within the linear
+    /// interpolation's error on layers of `l / 10` (the chord of a convex
+    /// curve, at most `dz^2 / (8 l)` in height terms times the slope
+    /// ratio: below a twentieth of a layer here).
+    #[test]
+    fn decay_of_an_exponential_jet() {
+        let (dz, l, z0, e0, ub) = (0.001, 0.01, 0.0205, 3.0, 9.6);
+        let gas: Vec<f64> = (0..200)
+            .map(|k| {
+                let z = (k as f64 + 0.5) * dz;
+                // Rising to the peak over the first layers, then decaying.
+                let e = if z < z0 {
+                    e0 * z / z0
+                } else {
+                    e0 * (-(z - z0) / l).exp()
+                };
+                ub + e
+            })
+            .collect();
+        let d = decay(&gas, dz, 100).expect("a jet");
+        // The upper layers (from 0.1 m, eight decay lengths on) still
+        // hold the tail of the excess, at most e0 e^-8 = 1e-3 m/s: the
+        // background is high by its mean there, about 1e-4.
+        assert!((d.background - ub).abs() < 2e-4, "{d:?}");
+        assert!((d.peak_height - z0).abs() < 1e-12 && (d.peak_excess - e0).abs() < 2e-4);
+        let half = d.half_decay.expect("half");
+        let depth = d.injection_depth.expect("depth");
+        assert!((half - (z0 + l * 2f64.ln())).abs() < 0.05 * dz, "{half}");
+        assert!((depth - (z0 + l * 10f64.ln())).abs() < 0.05 * dz, "{depth}");
+        // No excess over the background: no jet.
+        assert_eq!(decay(&[1.0; 10], dz, 5), None);
+        assert_eq!(decay(&gas, dz, 200), None);
     }
 
     #[test]

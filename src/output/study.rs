@@ -112,9 +112,32 @@ pub fn finish(
     if sim.tube_tracker.is_some() {
         summary.insert("tube_cycle_p10_p50_p90_s".into(), q(tube_cycles));
     }
-    if let (Some((dz, _)), Some((gas, par))) = (jet::layers(sim), jet::average(jets, startup)) {
-        let depth = jet::injection_depth(&gas, &par, dz);
-        summary.insert("injection_depth_m".into(), json!(depth));
+    if let (Some((dz, _)), Some((gas, par)), Some(t)) = (
+        jet::layers(sim),
+        jet::average(jets, startup),
+        sim.apparatus.tube,
+    ) {
+        // The tube's upper half, from the tip: where the jet has merged.
+        let mid = 0.5 * (t.bottom + t.top) - sim.apparatus.nozzle.tip.z;
+        let from = (mid / dz).ceil().max(0.0) as usize;
+        let d = jet::decay(&gas, dz, from);
+        summary.insert(
+            "injection_depth_m".into(),
+            json!(d.and_then(|d| d.injection_depth)),
+        );
+        summary.insert(
+            "jet_half_decay_m".into(),
+            json!(d.and_then(|d| d.half_decay)),
+        );
+        summary.insert("jet_background_m_s".into(), json!(d.map(|d| d.background)));
+        summary.insert(
+            "jet_peak_excess_m_s".into(),
+            json!(d.map(|d| d.peak_excess)),
+        );
+        summary.insert(
+            "jet_gas_particle_crossing_m".into(),
+            json!(jet::crossing(&gas, &par, dz)),
+        );
         if plots {
             study_plots::jet_png(
                 &dir.join("jet_axis.png"),
@@ -125,7 +148,7 @@ pub fn finish(
                 dz,
                 &gas,
                 &par,
-                depth,
+                d,
             )
             .map_err(io("jet_axis.png"))?;
         }

@@ -191,14 +191,15 @@ pub fn passes_png(
 }
 
 /// The gas's axial velocity on the axis and the particles' mean against
-/// the height above the nozzle tip, the injection depth marked.
+/// the height above the nozzle tip, the tube's background and the
+/// injection depth marked.
 pub fn jet_png(
     path: &Path,
     title: &str,
     dz: f64,
     gas: &[f64],
     particles: &[f64],
-    depth: Option<f64>,
+    decay: Option<super::jet::Decay>,
 ) -> Result<(), String> {
     font()?;
     let tmp = path.with_extension("tmp.png");
@@ -247,16 +248,26 @@ pub fn jet_png(
             .map_err(err)?
             .label("particles in the bore (mean)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
-        if let Some(d) = depth {
-            let d = d * 1e3;
+        if let Some(d) = decay {
             chart
                 .draw_series(LineSeries::new(
-                    [(d, lo * 1.05), (d, hi * 1.05)],
-                    BLACK.stroke_width(1),
+                    [(0.0, d.background), (h, d.background)],
+                    BLACK.mix(0.5).stroke_width(1),
                 ))
                 .map_err(err)?
-                .label(format!("injection depth {d:.1} mm"))
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+                .label(format!("tube's gas on the axis {:.2} m/s", d.background))
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5)));
+            if let Some(z) = d.injection_depth {
+                let z = z * 1e3;
+                chart
+                    .draw_series(LineSeries::new(
+                        [(z, lo * 1.05), (z, hi * 1.05)],
+                        BLACK.stroke_width(1),
+                    ))
+                    .map_err(err)?
+                    .label(format!("injection depth {z:.1} mm (excess down to 10 %)"))
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+            }
         }
         chart
             .configure_series_labels()
