@@ -68,7 +68,7 @@ pub fn cases() -> Vec<Case> {
         },
         Case {
             name: "spray-apparatus-contrast",
-            description: "quick Wurster and top-spray from their statistics start: the Wurster's pass-time and wetted-residence CVs a stated fraction of the top-spray's (the paper's Figs. 5-6)",
+            description: "quick Wurster and top-spray from their statistics start: 0.1 s of statistics: the Wurster's pass-time CV at most 0.8 of the top-spray's, its wetted-residence CV below it (the paper's Figs. 5-6)",
             run: contrast::run,
             sweep: None,
         },

@@ -16,6 +16,21 @@ pub(crate) fn font() -> Result<(), String> {
         .map_err(|_| "cannot load the embedded font".to_string())
 }
 
+/// The legend box of a chart with labelled series, in the plots' style.
+pub(crate) fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
 /// Bars of `counts` over bins of `width` starting at 0 (times in s, shown
 /// in ms), with the unwetted count noted; written to `path` through a
 /// temporary file.

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::plot::font;
+use super::plot::{font, legend};
 
 fn err<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
@@ -75,13 +75,7 @@ pub fn coating_cv_png(path: &Path, title: &str, curve: &[(f64, f64)]) -> Result<
                 .label("t^-1/2 through the last point")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart)?;
         root.present().map_err(err)?;
     }
     std::fs::rename(&tmp, path).map_err(err)
@@ -269,13 +263,7 @@ pub fn jet_png(
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart)?;
         root.present().map_err(err)?;
     }
     std::fs::rename(&tmp, path).map_err(err)
