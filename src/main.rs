@@ -38,6 +38,12 @@ enum Command {
         /// Write into an output folder that already holds results.
         #[arg(long)]
         force: bool,
+        /// Restart as a fork: the scene may change the DEM step, the drag
+        /// law and its update, the void fraction, the spray zone and the
+        /// nozzle momentum's spreading (a sensitivity variant from one
+        /// state; the keys that differ are printed and kept in summary.json).
+        #[arg(long, requires = "restart")]
+        fork: bool,
         /// The pipeline check: start-up and statistics of 0.02 s each, a short settle.
         #[arg(long)]
         quick: bool,
@@ -202,6 +208,7 @@ fn main() -> ExitCode {
             out,
             restart,
             force,
+            fork,
             quick,
             duration,
             quiet,
@@ -219,6 +226,7 @@ fn main() -> ExitCode {
                     out,
                     force,
                     restart,
+                    fork,
                     quiet,
                 },
             );

@@ -33,6 +33,8 @@ pub struct RunOptions {
     pub force: bool,
     /// Continue from this checkpoint (a settled bed or a run's).
     pub restart: Option<PathBuf>,
+    /// Restart as a fork ([`checkpoint::FORK_MAY_CHANGE`] may differ).
+    pub fork: bool,
     /// Print nothing but errors.
     pub quiet: bool,
 }
@@ -140,7 +142,22 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
     }
     let mut sim = match &opts.restart {
         Some(path) => {
-            let s = checkpoint::read(path, scene.clone())?;
+            let s = if opts.fork {
+                let (s, forked) = checkpoint::read_fork(path, scene.clone())?;
+                rep.line(&format!(
+                    "a fork of {}: {}",
+                    path.display(),
+                    if forked.is_empty() {
+                        "no key differs".to_string()
+                    } else {
+                        forked.join("; ")
+                    }
+                ));
+                out.forked_with = forked;
+                s
+            } else {
+                checkpoint::read(path, scene.clone())?
+            };
             // The time series continues: rows an earlier run wrote into
             // this folder before the checkpoint's time are kept.
             let kept = if s.coupled() {

@@ -392,3 +392,71 @@ fn startup_only_run_ends_at_the_statistics_start() {
     }
     let _ = std::fs::remove_file(&scene);
 }
+
+/// `--fork` restarts a checkpoint under a scene that changes the keys of a
+/// sensitivity study (here the drag law and the spray cone's length): the
+/// run goes on and its summary names the changed keys; without `--fork`
+/// the same restart is refused naming the first of them; a key outside
+/// the fork's list (the gas cells) is refused even with it.
+#[test]
+fn fork_restarts_with_changed_models() {
+    let dir = temp("fork-base");
+    let d = dir.to_str().unwrap();
+    let o = granflow(&["run", "tests/data/tiny_wurster.toml", "--out", d, "--quiet"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let ck = dir.join("checkpoint.ckpt");
+    let text_in = std::fs::read_to_string("tests/data/tiny_wurster.toml").unwrap();
+    assert!(text_in.contains("length = 0.03\n") && text_in.contains("[gas]\n"));
+    let variant = text_in
+        .replace("length = 0.03\n", "length = 0.025\n")
+        .replace("[gas]\n", "[gas]\ndrag = \"beetstra\"\n");
+    let scene = temp("fork.toml");
+    std::fs::write(&scene, &variant).unwrap();
+    let sc = scene.to_str().unwrap();
+    let more = temp("fork-more");
+    let m = more.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut a = vec!["run", sc, "--restart", ck.to_str().unwrap(), "--out", m];
+        a.extend_from_slice(extra);
+        a.push("--quiet");
+        a.push("--force");
+        granflow(&a)
+    };
+    let o = run(&[]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("gas.drag"), "{}", text(&o));
+    let o = run(&["--fork", "--duration", "0.006"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&more);
+    let forked: Vec<&str> = s["forked_with"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(forked.len(), 2, "{forked:?}");
+    assert!(
+        forked[0].starts_with("gas.drag: ") && forked[0].ends_with("beetstra\""),
+        "{forked:?}"
+    );
+    assert!(
+        forked[1].starts_with("spray.length: 0.03 -> 0.025"),
+        "{forked:?}"
+    );
+    assert!((s["coupled_time_s"].as_f64().unwrap() - 0.006).abs() < 1e-9);
+    std::fs::write(
+        &scene,
+        variant.replace(
+            "cell_size = [0.006, 0.006, 0.006]",
+            "cell_size = [0.005, 0.005, 0.006]",
+        ),
+    )
+    .unwrap();
+    let o = run(&["--fork"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("gas.cell_size"), "{}", text(&o));
+    for x in [&dir, &more] {
+        let _ = std::fs::remove_dir_all(x);
+    }
+    let _ = std::fs::remove_file(&scene);
+}

@@ -398,21 +398,70 @@ const SETTLED_MAY_CHANGE: [&str; 8] = [
     "apparatus.nozzle.momentum_",
 ];
 
-/// The first key (outside [`MAY_CHANGE`], and for a settled bed outside
-/// [`SETTLED_MAY_CHANGE`]) where two resolved scenes differ.
-fn first_difference(stored: &str, current: &str, settled: bool) -> Option<String> {
+/// What a fork of a coupled checkpoint may change besides [`MAY_CHANGE`]
+/// (`granflow run --restart CKPT --fork`): the models and steps of a
+/// sensitivity study that leave the state's layout as it is (the DEM
+/// step, the drag law and its update, the void fraction, the spray zone,
+/// the nozzle momentum's spreading). The DEM engine, the coupling, the
+/// spray zone and the apparatus are rebuilt from the scene at a restore,
+/// so the checkpointed state continues under the new settings. A fork is
+/// a new run from the same state, bit-identical to nothing.
+pub const FORK_MAY_CHANGE: [&str; 7] = [
+    "scene.dem_dt",
+    "gas.drag",
+    "gas.drag_update",
+    "gas.void_fraction",
+    "gas.eps_min",
+    "spray.",
+    "apparatus.nozzle.momentum_",
+];
+
+/// The keys of `allowed` (prefixes ending in `.` or `_` match a family)
+/// where two resolved scenes differ, as `key: stored -> current`.
+fn differences(stored: &str, current: &str, allowed: &[&str]) -> Vec<String> {
+    let stored = Scene::parse(stored, "checkpoint")
+        .map(|s| s.resolved_toml())
+        .unwrap_or_else(|_| stored.to_string());
+    let (a, b) = (flatten(&stored), flatten(current));
+    let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
+    let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
+    keys.sort();
+    keys.dedup();
+    keys.into_iter()
+        .filter(|k| allowed.iter().any(|m| key_matches(k, m)))
+        .filter_map(|k| {
+            let (x, y) = (get(&a, k), get(&b, k));
+            (x != y).then(|| {
+                format!(
+                    "{k}: {} -> {}",
+                    x.unwrap_or_else(|| "(absent)".into()),
+                    y.unwrap_or_else(|| "(absent)".into())
+                )
+            })
+        })
+        .collect()
+}
+
+fn key_matches(k: &str, m: &str) -> bool {
+    k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m))
+}
+
+/// The first key (outside [`MAY_CHANGE`], for a settled bed outside
+/// [`SETTLED_MAY_CHANGE`], for a fork outside [`FORK_MAY_CHANGE`]) where
+/// two resolved scenes differ.
+fn first_difference(stored: &str, current: &str, settled: bool, fork: bool) -> Option<String> {
     // The stored scene with this build's defaults for keys it did not have
     // (a key added since takes its default, the old behaviour).
     let stored = Scene::parse(stored, "checkpoint")
         .map(|s| s.resolved_toml())
         .unwrap_or_else(|_| stored.to_string());
     let (a, b) = (flatten(&stored), flatten(current));
-    let matches =
-        |k: &str, m: &str| k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m));
+    let matches = key_matches;
     let relevant = |k: &str| {
         let may_change = MAY_CHANGE.iter().any(|m| matches(k, m));
         let settled_may_change = settled && SETTLED_MAY_CHANGE.iter().any(|m| matches(k, m));
-        !(may_change || settled_may_change)
+        let fork_may_change = fork && FORK_MAY_CHANGE.iter().any(|m| matches(k, m));
+        !(may_change || settled_may_change || fork_may_change)
     };
     let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
     let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
@@ -433,6 +482,26 @@ fn first_difference(stored: &str, current: &str, settled: bool) -> Option<String
 /// Restore a simulation of `scene` from checkpoint bytes (`file` names
 /// them in errors).
 pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, SceneError> {
+    restore(bytes, scene, file, false).map(|(s, _)| s)
+}
+
+/// Restore a simulation of `scene` from checkpoint bytes as a fork: the
+/// keys of [`FORK_MAY_CHANGE`] may differ from the scene that wrote them;
+/// the simulation and those that do (`key: stored -> current`).
+pub fn fork_from_bytes(
+    bytes: &[u8],
+    scene: Scene,
+    file: &str,
+) -> Result<(Simulation, Vec<String>), SceneError> {
+    restore(bytes, scene, file, true)
+}
+
+fn restore(
+    bytes: &[u8],
+    scene: Scene,
+    file: &str,
+    fork: bool,
+) -> Result<(Simulation, Vec<String>), SceneError> {
     let bad = |why: String| SceneError::Checkpoint {
         file: file.to_string(),
         why,
@@ -456,13 +525,20 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
             "checksum mismatch: the file is truncated or damaged".into()
         ));
     }
-    let read = |r: &mut Reader| -> Result<Simulation, ReadError> {
+    let mut forked = Vec::new();
+    let mut read = |r: &mut Reader| -> Result<Simulation, ReadError> {
         let _writer = r.str("granflow version")?;
         let stored = r.str("scene")?;
         let coupled = r.u8("phase")? != 0;
-        if let Some(d) = first_difference(&stored, &scene.resolved_toml(), !coupled) {
+        let current = scene.resolved_toml();
+        if let Some(d) = first_difference(&stored, &current, !coupled, fork) {
             return Err(ReadError(d));
         }
+        forked = if fork {
+            differences(&stored, &current, &FORK_MAY_CHANGE)
+        } else {
+            Vec::new()
+        };
         let time = r.f64("time")?;
         let settle_time = r.f64("settle time")?;
         let dem_steps = r.u64("dem steps")?;
@@ -603,14 +679,23 @@ pub fn from_bytes(bytes: &[u8], scene: Scene, file: &str) -> Result<Simulation, 
         };
         build().map_err(|e| ReadError(e.to_string()))
     };
-    read(&mut r).map_err(|e| bad(e.0))
+    let sim = read(&mut r).map_err(|e| bad(e.0))?;
+    Ok((sim, forked))
 }
 
 /// Read a checkpoint file and restore the simulation of `scene` from it.
 pub fn read(path: &Path, scene: Scene) -> Result<Simulation, SceneError> {
-    let bytes = std::fs::read(path).map_err(|e| SceneError::Checkpoint {
+    from_bytes(&file_bytes(path)?, scene, &path.display().to_string())
+}
+
+/// Read a checkpoint file and restore it as a fork ([`fork_from_bytes`]).
+pub fn read_fork(path: &Path, scene: Scene) -> Result<(Simulation, Vec<String>), SceneError> {
+    fork_from_bytes(&file_bytes(path)?, scene, &path.display().to_string())
+}
+
+fn file_bytes(path: &Path) -> Result<Vec<u8>, SceneError> {
+    std::fs::read(path).map_err(|e| SceneError::Checkpoint {
         file: path.display().to_string(),
         why: format!("cannot read it: {e}"),
-    })?;
-    from_bytes(&bytes, scene, &path.display().to_string())
+    })
 }

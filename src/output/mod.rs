@@ -24,7 +24,7 @@ pub mod jet;
 pub mod plot;
 pub mod series;
 pub mod study;
-mod study_plots;
+pub mod study_plots;
 pub mod vtk;
 
 use std::fmt::Write as _;
@@ -54,6 +54,8 @@ pub struct Output {
     pub rows: Vec<Observation>,
     /// The jet profile at each row (Wurster scenes), see [`jet`].
     pub jet: Vec<jet::JetSample>,
+    /// A fork's changed keys (`key: stored -> current`), for summary.json.
+    pub forked_with: Vec<String>,
     particle_files: Vec<(f64, String)>,
     gas_files: Vec<(f64, String)>,
 }
@@ -104,6 +106,7 @@ impl Output {
             dir,
             rows: Vec::new(),
             jet: Vec::new(),
+            forked_with: Vec::new(),
             particle_files: Vec::new(),
             gas_files: Vec::new(),
         })
@@ -194,6 +197,9 @@ impl Output {
         summary.insert("statistics_time_s".into(), json!(stats_time));
         summary.insert("wall_s".into(), json!(wall_s));
         summary.insert("particle_steps_per_s".into(), json!(rate));
+        if !self.forked_with.is_empty() {
+            summary.insert("forked_with".into(), json!(self.forked_with));
+        }
         let stages: Map<String, Value> = sim
             .timers
             .list()

@@ -108,9 +108,9 @@ pub fn finish(
     summary.insert("passes_histogram".into(), json!(passes));
     let q = |v: &[f64]| json!([quantile(v, 0.1), quantile(v, 0.5), quantile(v, 0.9)]);
     summary.insert("pass_duration_p10_p50_p90_s".into(), q(tr.pass_durations()));
-    let tube_cycles: &[f64] = sim.tube_tracker.as_ref().map_or(&[], |t| t.cycle_times());
-    if sim.tube_tracker.is_some() {
-        summary.insert("tube_cycle_p10_p50_p90_s".into(), q(tube_cycles));
+    let tube_cycles = sim.tube_tracker.as_ref().map(|t| t.cycle_times());
+    if let Some(c) = tube_cycles {
+        summary.insert("tube_cycle_p10_p50_p90_s".into(), q(c));
     }
     if let (Some((dz, _)), Some((gas, par)), Some(t)) = (
         jet::layers(sim),

@@ -120,12 +120,13 @@ fn histogram(
     Ok(())
 }
 
-/// Four panels: the tube's cycle times (Wurster), the spray zone's cycle
-/// times, the residence per pass and the passes per particle.
+/// Panels of the cycle times (the draft tube's for a Wurster, `None`
+/// without a tube; the spray zone's), the residence per pass and the
+/// passes per particle.
 pub fn passes_png(
     path: &Path,
     title: &str,
-    tube_cycles: &[f64],
+    tube_cycles: Option<&[f64]>,
     spray_cycles: &[f64],
     pass_durations: &[f64],
     passes: &[u64],
@@ -133,31 +134,44 @@ pub fn passes_png(
     font()?;
     let tmp = path.with_extension("tmp.png");
     {
-        let root = BitMapBackend::new(&tmp, (1000, 800)).into_drawing_area();
+        let size = if tube_cycles.is_some() {
+            (1000, 800)
+        } else {
+            (1400, 450)
+        };
+        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
-        let panels = root.split_evenly((2, 2));
+        let panels = if tube_cycles.is_some() {
+            root.split_evenly((2, 2))
+        } else {
+            root.split_evenly((1, 3))
+        };
+        let mut k = 0;
+        if let Some(c) = tube_cycles {
+            histogram(
+                &panels[0],
+                c,
+                1.0,
+                "time between entries into the draft tube (s)",
+            )?;
+            k = 1;
+        }
         histogram(
-            &panels[0],
-            tube_cycles,
-            1.0,
-            "time between entries into the draft tube (s)",
-        )?;
-        histogram(
-            &panels[1],
+            &panels[k],
             spray_cycles,
             1.0,
             "time between entries into the spray zone (s)",
         )?;
         histogram(
-            &panels[2],
+            &panels[k + 1],
             pass_durations,
             1e3,
             "residence per pass in the spray zone (ms)",
         )?;
         let top = passes.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
         let n = passes.len().max(1) as f64;
-        let mut chart = ChartBuilder::on(&panels[3])
+        let mut chart = ChartBuilder::on(&panels[k + 2])
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(60)
