@@ -97,6 +97,28 @@ fn rows() -> Vec<(&'static str, &'static str, Reader)> {
             },
         ),
         (
+            "overspray share of the suspension, Wurster / top-spray",
+            "not reported",
+            |w, t| {
+                let share =
+                    |v: &Value| Some(f(v, "liquid_overspray_kg")? / f(v, "liquid_sprayed_kg")?);
+                Some(format!("{} / {}", pct(share(w)?), pct(share(t)?)))
+            },
+        ),
+        (
+            "Wurster: time between tube entries, 10/50/90 % (s)",
+            "order 1-10 s in lab coaters (PEPT)",
+            |w, _| {
+                let q = w.get("tube_cycle_p10_p50_p90_s")?.as_array()?;
+                let v: Vec<String> = q
+                    .iter()
+                    .filter_map(|x| x.as_f64())
+                    .map(|x| format!("{x:.2}"))
+                    .collect();
+                Some(v.join(" / "))
+            },
+        ),
+        (
             "statistics time (s), Wurster / top-spray",
             "5 / 5",
             |w, t| {
