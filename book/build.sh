@@ -50,6 +50,10 @@ mv "$tmp/runs.md" "$gen/runs.md"
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
   book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json > "$tmp/paper.md"
 mv "$tmp/paper.md" "$gen/paper_table.md"
+target/release/examples/sensitivity_table "base (its wall time includes the settle and start-up)" book/src/runs/wurster_quick.summary.json \
+  "Beetstra drag" book/src/runs/sensitivity/wurster_quick_beetstra.summary.json \
+  "nozzle momentum within 5 mm of the axis" book/src/runs/sensitivity/wurster_quick_mr005.summary.json > "$tmp/sens.md"
+mv "$tmp/sens.md" "$gen/sensitivity_wurster_quick.md"
 mdbook build book
 # Every chapter loaded in headless Chromium: no raw TeX may be left in what
 # a reader sees (skipped, and said, where Chromium is not installed).

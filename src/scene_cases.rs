@@ -21,7 +21,7 @@
 //!   residence per pass and per wetted particle narrower than the
 //!   top-spray's.
 
-mod contrast;
+pub mod contrast;
 
 use std::time::Instant;
 

@@ -16,8 +16,9 @@
 //! A checkpoint of another scene is refused with the first key that
 //! differs (the duration, start-up, threads, outputs, checkpoints, limits
 //! and filling may change between runs; from a settled bed, before the gas
-//! starts, the gas, spray, distributor and nozzle flows too); one of another
-//! format version, or truncated, or damaged, is refused with what was found.
+//! starts, the gas, spray, distributor and nozzle flows too; as a fork,
+//! [`FORK_MAY_CHANGE`]); one of another format version, or truncated, or
+//! damaged, is refused with what was found.
 
 pub mod bytes;
 
@@ -42,7 +43,7 @@ pub const VERSION: u32 = 1;
 
 /// Keys that may differ between the scene of a checkpoint and the scene
 /// continuing it.
-const MAY_CHANGE: [&str; 7] = [
+pub const MAY_CHANGE: [&str; 7] = [
     "scene.startup",
     "scene.duration",
     "scene.threads",
