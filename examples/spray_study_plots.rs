@@ -73,8 +73,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let dz = 2.0 * column(&text, 1).first().ok_or("empty jet_axis.csv")?;
         let samples = jet::parse(&text);
         let (gas, par) = jet::average(&samples, startup).ok_or("no jet samples")?;
-        let mid = 0.5 * (t.bottom + t.top) - apparatus.nozzle.tip.z;
-        let d = jet::decay(&gas, dz, (mid / dz).ceil().max(0.0) as usize);
+        let from = jet::background_from(t.bottom, t.top, apparatus.nozzle.tip.z, dz);
+        let d = jet::decay(&gas, dz, from);
         study_plots::jet_png(
             Path::new(&out("jet_axis")),
             &format!("{name}: the jet on the nozzle axis, mean after {startup:.2} s"),

@@ -189,6 +189,13 @@ pub struct Decay {
     pub injection_depth: Option<f64>,
 }
 
+/// The first layer of the tube's upper half, where the jet has merged
+/// (the background of [`decay`]): layers of height `dz` from the tip at
+/// height `tip` (m), the tube's rims at `bottom` and `top`.
+pub fn background_from(bottom: f64, top: f64, tip: f64, dz: f64) -> usize {
+    ((0.5 * (bottom + top) - tip) / dz).ceil().max(0.0) as usize
+}
+
 /// The first height above layer `from` where `values` fall to `level`
 /// (linear between layer centres of height `dz`).
 fn falls_to(values: &[f64], from: usize, level: f64, dz: f64) -> Option<f64> {

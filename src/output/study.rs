@@ -117,9 +117,7 @@ pub fn finish(
         jet::average(jets, startup),
         sim.apparatus.tube,
     ) {
-        // The tube's upper half, from the tip: where the jet has merged.
-        let mid = 0.5 * (t.bottom + t.top) - sim.apparatus.nozzle.tip.z;
-        let from = (mid / dz).ceil().max(0.0) as usize;
+        let from = jet::background_from(t.bottom, t.top, sim.apparatus.nozzle.tip.z, dz);
         let d = jet::decay(&gas, dz, from);
         summary.insert(
             "injection_depth_m".into(),
