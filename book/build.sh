@@ -52,8 +52,13 @@ target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
 mv "$tmp/paper.md" "$gen/paper_table.md"
 target/release/examples/sensitivity_table "base (its wall time includes the settle and start-up)" book/src/runs/wurster_quick.summary.json \
   "Beetstra drag" book/src/runs/sensitivity/wurster_quick_beetstra.summary.json \
-  "nozzle momentum within 5 mm of the axis" book/src/runs/sensitivity/wurster_quick_mr005.summary.json > "$tmp/sens.md"
+  "nozzle momentum within 5 mm of the axis" book/src/runs/sensitivity/wurster_quick_mr005.summary.json \
+  "DEM step 4e-6 s" book/src/runs/sensitivity/wurster_quick_dt4.summary.json \
+  "void fraction at the centre" book/src/runs/sensitivity/wurster_quick_centre.summary.json > "$tmp/sens.md"
 mv "$tmp/sens.md" "$gen/sensitivity_wurster_quick.md"
+target/release/examples/sensitivity_table "base (its wall time includes the settle and start-up)" book/src/runs/top_spray_quick.summary.json \
+  "Beetstra drag" book/src/runs/sensitivity/top_spray_quick_beetstra.summary.json > "$tmp/sens.md"
+mv "$tmp/sens.md" "$gen/sensitivity_top_spray_quick.md"
 mdbook build book
 # Every chapter loaded in headless Chromium: no raw TeX may be left in what
 # a reader sees (skipped, and said, where Chromium is not installed).
