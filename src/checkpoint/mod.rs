@@ -417,9 +417,11 @@ pub const FORK_MAY_CHANGE: [&str; 7] = [
     "apparatus.nozzle.momentum_",
 ];
 
-/// The keys of `allowed` (prefixes ending in `.` or `_` match a family)
-/// where two resolved scenes differ, as `key: stored -> current`.
-fn differences(stored: &str, current: &str, allowed: &[&str]) -> Vec<String> {
+/// The keys where two resolved scenes differ, in order, with the stored
+/// and the current value (`(absent)` where a scene lacks the key). The
+/// stored scene takes this build's defaults for keys it did not have (a
+/// key added since takes its default, the old behaviour).
+fn changed_keys(stored: &str, current: &str) -> Vec<(String, String, String)> {
     let stored = Scene::parse(stored, "checkpoint")
         .map(|s| s.resolved_toml())
         .unwrap_or_else(|_| stored.to_string());
@@ -429,14 +431,14 @@ fn differences(stored: &str, current: &str, allowed: &[&str]) -> Vec<String> {
     keys.sort();
     keys.dedup();
     keys.into_iter()
-        .filter(|k| allowed.iter().any(|m| key_matches(k, m)))
         .filter_map(|k| {
             let (x, y) = (get(&a, k), get(&b, k));
             (x != y).then(|| {
-                format!(
-                    "{k}: {} -> {}",
-                    x.unwrap_or_else(|| "(absent)".into()),
-                    y.unwrap_or_else(|| "(absent)".into())
+                let absent = || "(absent)".to_string();
+                (
+                    k.clone(),
+                    x.unwrap_or_else(absent),
+                    y.unwrap_or_else(absent),
                 )
             })
         })
@@ -447,37 +449,29 @@ fn key_matches(k: &str, m: &str) -> bool {
     k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m))
 }
 
+/// The keys of `allowed` (prefixes ending in `.` or `_` match a family)
+/// where two resolved scenes differ, as `key: stored -> current`.
+fn differences(stored: &str, current: &str, allowed: &[&str]) -> Vec<String> {
+    changed_keys(stored, current)
+        .into_iter()
+        .filter(|(k, _, _)| allowed.iter().any(|m| key_matches(k, m)))
+        .map(|(k, x, y)| format!("{k}: {x} -> {y}"))
+        .collect()
+}
+
 /// The first key (outside [`MAY_CHANGE`], for a settled bed outside
 /// [`SETTLED_MAY_CHANGE`], for a fork outside [`FORK_MAY_CHANGE`]) where
 /// two resolved scenes differ.
 fn first_difference(stored: &str, current: &str, settled: bool, fork: bool) -> Option<String> {
-    // The stored scene with this build's defaults for keys it did not have
-    // (a key added since takes its default, the old behaviour).
-    let stored = Scene::parse(stored, "checkpoint")
-        .map(|s| s.resolved_toml())
-        .unwrap_or_else(|_| stored.to_string());
-    let (a, b) = (flatten(&stored), flatten(current));
-    let matches = key_matches;
-    let relevant = |k: &str| {
-        let may_change = MAY_CHANGE.iter().any(|m| matches(k, m));
-        let settled_may_change = settled && SETTLED_MAY_CHANGE.iter().any(|m| matches(k, m));
-        let fork_may_change = fork && FORK_MAY_CHANGE.iter().any(|m| matches(k, m));
-        !(may_change || settled_may_change || fork_may_change)
-    };
-    let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
-    let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
-    keys.sort();
-    keys.dedup();
-    keys.into_iter().filter(|k| relevant(k)).find_map(|k| {
-        let (x, y) = (get(&a, k), get(&b, k));
-        (x != y).then(|| {
-            format!(
-                "written for a scene with {k} = {}, this scene has {}",
-                x.unwrap_or_else(|| "(absent)".into()),
-                y.unwrap_or_else(|| "(absent)".into())
-            )
+    let within = |k: &str, list: &[&str]| list.iter().any(|m| key_matches(k, m));
+    changed_keys(stored, current)
+        .into_iter()
+        .find(|(k, _, _)| {
+            !(within(k, &MAY_CHANGE)
+                || (settled && within(k, &SETTLED_MAY_CHANGE))
+                || (fork && within(k, &FORK_MAY_CHANGE)))
         })
-    })
+        .map(|(k, x, y)| format!("written for a scene with {k} = {x}, this scene has {y}"))
 }
 
 /// Restore a simulation of `scene` from checkpoint bytes (`file` names
