@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use granflow_spray::stats::Histogram;
 use plotters::prelude::*;
 
 use super::plot::{font, legend};
@@ -91,12 +92,11 @@ fn histogram(
     let bins = 40usize;
     let hi = values.iter().copied().fold(0.0f64, f64::max) * unit;
     let hi = if hi > 0.0 { hi * (1.0 + 1e-9) } else { 1.0 };
-    let w = hi / bins as f64;
-    let mut counts = vec![0u64; bins];
-    for v in values {
-        let k = ((v * unit / w) as usize).min(bins - 1);
-        counts[k] += 1;
-    }
+    // The spray crate's histogram: the top edge lies just above the
+    // largest value, so every value falls in a bin.
+    let mut h = Histogram::new(0.0, hi, bins).map_err(err)?;
+    values.iter().for_each(|v| h.add(v * unit));
+    let (w, counts) = (h.width(), h.counts());
     let top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
     let mut chart = ChartBuilder::on(area)
         .margin(10)
