@@ -14,6 +14,20 @@ use granflow_dem::{Dem, DemState};
 use granflow_walls::tessellate::revolve;
 use granflow_walls::{Geometry, MeshWall, Wall, WallSet};
 
+/// FNV-1a over the bits of every position and velocity: equal for two
+/// builds exactly when their states are identical.
+fn state_hash(dem: &Dem) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
+        for c in x.iter().chain(v.iter()) {
+            for byte in c.to_bits().to_le_bytes() {
+                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
+    hash
+}
+
 fn run(
     label: &str,
     dem: &mut Dem,
@@ -31,7 +45,7 @@ fn run(
     let total = 1e3 * wall / steps as f64;
     let walls = d(after.walls, before.walls);
     println!(
-        "{label:<34} {total:>7.3} ms/step: integrate {:.3}, lists {:.3}, pairs {:.3}, walls {walls:.3} ({:.1} %), sum {:.3}; {} wall contacts, {} list builds, {} re-sorts",
+        "{label:<34} {total:>7.3} ms/step: integrate {:.3}, lists {:.3}, pairs {:.3}, walls {walls:.3} ({:.1} %), sum {:.3}; {} wall contacts, {} list builds, {} re-sorts; {} particles with {} wall and {} triangle candidates; state {:016x}",
         d(after.integrate, before.integrate),
         d(after.lists, before.lists),
         d(after.pairs, before.pairs),
@@ -39,7 +53,11 @@ fn run(
         d(after.sum, before.sum),
         dem.stats().wall_contacts,
         dem.stats().rebuilds - r0,
-        dem.stats().sorts - s0
+        dem.stats().sorts - s0,
+        dem.stats().wall_particles,
+        dem.stats().wall_candidates,
+        dem.stats().triangle_candidates,
+        state_hash(dem)
     );
     Ok(())
 }

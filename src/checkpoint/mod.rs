@@ -180,6 +180,8 @@ fn read_stats(r: &mut Reader) -> Result<Stats, ReadError> {
         wall_contacts: r.u64("wall contacts")? as usize,
         removed: r.u64("removed")?,
         sorts: r.u64("sorts")?,
+        // The candidate counts describe the lists, which a restart remakes.
+        ..Stats::default()
     })
 }
 

@@ -206,3 +206,81 @@ fn particle_wedged_under_the_draft_tube_rim() {
     );
     assert!(dem.particles.kinetic_energy() < 1e-12);
 }
+
+/// A vessel of a cone joined to a cylinder (both ends at the joint
+/// `Joined`: each leaves the points beyond it to the other). A particle
+/// whose wall list is made just below the joint, where only the cone is a
+/// surface, moves up across the joint and out onto the cylinder within
+/// half a skin of where its list was made (no list is remade: it is the
+/// only particle). The cylinder must take the contact once the particle
+/// reaches it, as a loop over all walls would.
+#[test]
+fn a_particle_crossing_a_joined_edge_meets_the_next_wall() {
+    use granflow_walls::{End, Side};
+    let cfg = DemConfig {
+        dt: 2e-6,
+        // Half a skin (1 mm) is more than the particle moves here.
+        skin: 2e-3,
+        gravity: Vector3::zeros(),
+        lo: Vector3::repeat(-0.05),
+        hi: Vector3::repeat(0.05),
+        material: granflow_contact::paper::material(),
+        wall: WallMaterial::Rigid,
+        leaving: Leaving::Error,
+        sort_every: 20,
+        rotation: true,
+        max_initial_overlap: 0.05,
+    };
+    let mut walls = WallSet::new();
+    // Cone from r = 30 mm at z = -40 mm to r = 40 mm at the joint z = 0
+    // (slope 0.25), then the cylinder of r = 40 mm up to z = 40 mm.
+    walls.push(
+        Wall::primitive(Primitive::Frustum {
+            frame: Frame::new(Vector3::new(0.0, 0.0, -0.04), Vector3::z()).unwrap(),
+            r0: 0.03,
+            r1: 0.04,
+            length: 0.04,
+            side: Side::Inside,
+            ends: [End::Free, End::Joined],
+        })
+        .unwrap(),
+    );
+    walls.push(
+        Wall::primitive(Primitive::Cylinder {
+            frame: Frame::new(Vector3::zeros(), Vector3::z()).unwrap(),
+            radius: 0.04,
+            length: 0.04,
+            side: Side::Inside,
+            ends: [End::Joined, End::Free],
+        })
+        .unwrap(),
+    );
+    let r = 1.5e-3;
+    // 20 um below the joint, 60 um from the cone's surface (beyond the
+    // contact look-ahead), 113 um from the cylinder's radius.
+    let cos = 1.0 / (1.0f64 + 0.25 * 0.25).sqrt();
+    let z0 = -20e-6;
+    let x0 = Vector3::new(0.04 + 0.25 * z0 - (r + 60e-6) / cos, 0.0, z0);
+    let mut p = Particles::new();
+    p.push(x0, r, 1500.0).unwrap();
+    // Up at 2 m/s and out at 0.48 m/s: away from the cone (slope 0.25),
+    // across the joint after 5 steps, onto the cylinder after about 118.
+    p.velocity[0] = Vector3::new(0.48, 0.0, 2.0);
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.1)).unwrap();
+    let mut dem = Dem::new(p, walls, model, cfg).unwrap();
+    dem.run(150).unwrap();
+    let x = dem.particles.position[0];
+    assert!(
+        (x - x0).norm() < 0.5 * cfg.skin,
+        "moved {} m",
+        (x - x0).norm()
+    );
+    // It would overlap the cylinder by 31 um had it gone through: the
+    // contact has turned it back, and it is on record.
+    assert_eq!(dem.stats().wall_contacts, 1, "at {x:?}");
+    assert!(
+        dem.particles.velocity[0].x < 0.48,
+        "{:?}",
+        dem.particles.velocity[0]
+    );
+}

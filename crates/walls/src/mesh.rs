@@ -276,9 +276,12 @@ impl MeshWall {
     /// the BVH for the many queries of a list build), appended to `out` in
     /// increasing index order: a
     /// DEM keeps them per particle between neighbour-list builds and asks
-    /// [`MeshWall::touches_among`] each step.
-    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<u32>) {
+    /// [`MeshWall::touches_among`] each step. Returns the distance to the
+    /// nearest of them (`None` if there is none): no point of the mesh is
+    /// nearer than the smaller of it and `reach`.
+    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, out: &mut Vec<u32>) -> Option<f64> {
         let start = out.len();
+        let mut nearest: Option<f64> = None;
         // The grid's cells, then the exact distance to each triangle: long
         // thin facets have boxes far larger than themselves.
         self.grid.query(p, reach, out);
@@ -290,18 +293,31 @@ impl MeshWall {
                 continue;
             }
             let [a, b, c] = &self.tris[id as usize];
-            if (closest_on_triangle(p, a, b, c).0 - p).norm_squared() <= reach * reach {
+            let d2 = (closest_on_triangle(p, a, b, c).0 - p).norm_squared();
+            if d2 <= reach * reach {
                 out[keep] = id;
                 keep += 1;
+                let d = d2.sqrt();
+                nearest = Some(nearest.map_or(d, |n| n.min(d)));
             }
         }
         out.truncate(keep);
+        nearest
     }
 
     /// [`MeshWall::touches`] among the triangles `cands` only (indices from
     /// [`MeshWall::candidates`] with a reach at least this one); the same
     /// touches as a full query when `cands` holds every triangle in reach.
-    pub fn touches_among(&self, p: &Vector3<f64>, reach: f64, cands: &[u32], out: &mut Vec<Touch>) {
+    /// Returns the distance to the nearest of `cands`, in reach or not
+    /// (infinity if there is none).
+    pub fn touches_among(
+        &self,
+        p: &Vector3<f64>,
+        reach: f64,
+        cands: &[u32],
+        out: &mut Vec<Touch>,
+    ) -> f64 {
+        let mut nearest = f64::INFINITY;
         // Merged points keep the lowest triangle index, so the result does
         // not depend on the candidates' order.
         let start = out.len();
@@ -314,6 +330,7 @@ impl MeshWall {
             };
             let (q, region) = closest_on_triangle(p, a, b, c);
             let d = (p - q).norm();
+            nearest = nearest.min(d);
             if d > reach {
                 continue;
             }
@@ -378,5 +395,6 @@ impl MeshWall {
             }
         }
         out.truncate(keep);
+        nearest
     }
 }

@@ -324,6 +324,56 @@ impl Primitive {
     }
 }
 
+impl Primitive {
+    /// The distance from `p` to the wall's surface with its joined ends
+    /// included: what [`Primitive::touch`] reports, but beyond a joined end
+    /// the distance to that end's rim instead of no touch. No touch of this
+    /// wall is nearer than it less the distance `p` moves (on the
+    /// particles' side it is the distance to a closed set), which is what a
+    /// DEM's candidate list needs: a particle beyond a joined end may cross
+    /// it and touch this wall next.
+    ///
+    /// # Examples
+    /// A vessel's cylinder of 40 mm radius on a cone (joined below): a
+    /// centre 1 mm below the joint, 2 mm in from the wall, is 2.24 mm from
+    /// the cylinder's bottom rim though the cylinder gives it no touch:
+    /// ```
+    /// use granflow_walls::{End, Frame, Primitive, Side};
+    /// use nalgebra::Vector3;
+    /// let cyl = Primitive::Cylinder {
+    ///     frame: Frame::new(Vector3::zeros(), Vector3::z()).unwrap(),
+    ///     radius: 0.04, length: 0.04, side: Side::Inside,
+    ///     ends: [End::Joined, End::Free],
+    /// };
+    /// let p = Vector3::new(0.038, 0.0, -0.001);
+    /// assert!(cyl.touch(&p).is_none());
+    /// assert!((cyl.candidate_distance(&p) - 5f64.sqrt() * 1e-3).abs() < 1e-15);
+    /// ```
+    pub fn candidate_distance(&self, p: &Vector3<f64>) -> f64 {
+        let free = [End::Free; 2];
+        let t = match *self {
+            Self::Cylinder {
+                frame,
+                radius,
+                length,
+                side,
+                ..
+            } => shell(&frame, p, (0.0, radius), (length, radius), side, free),
+            Self::Frustum {
+                frame,
+                r0,
+                r1,
+                length,
+                side,
+                ..
+            } => shell(&frame, p, (0.0, r0), (length, r1), side, free),
+            _ => self.touch(p),
+        };
+        // Only a shell's joined end gives no touch, and free ends give one.
+        t.map_or(f64::INFINITY, |t| t.distance)
+    }
+}
+
 /// A two-sided thin surface of revolution: segment `a`-`b` in the meridian.
 /// `features` = [face, feature at a, feature at b] (u32::MAX: the axis, no edge).
 fn thin(

@@ -132,37 +132,55 @@ impl Wall {
         }
     }
 
-    /// Whether the wall comes within `reach` of world point `p`; for a mesh,
-    /// the triangles that may (appended to `tris`, see
-    /// [`MeshWall::candidates`]).
-    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, tris: &mut Vec<u32>) -> bool {
+    /// Whether the wall comes within `reach` of world point `p`, as the
+    /// distance of its nearest part (`None` beyond reach); for a mesh, the
+    /// triangles that may (appended to `tris`, see
+    /// [`MeshWall::candidates`]). The distance is that of the wall's
+    /// surface with its joined ends (see [`Primitive::candidate_distance`]):
+    /// no touch [`Wall::touches`] reports after `p` moves by `delta` is
+    /// nearer than it less `delta`, so a DEM may keep the candidates of a
+    /// reach `r + skin` while a particle moves less than the skin, and skip
+    /// a candidate whose distance, less what the particle moved since, is
+    /// beyond its contact reach.
+    pub fn candidates(&self, p: &Vector3<f64>, reach: f64, tris: &mut Vec<u32>) -> Option<f64> {
         let local = self.rotation.inverse() * (p - self.translation);
         match &self.geometry {
-            Geometry::Primitive(g) => g.touch(&local).is_some_and(|t| t.distance <= reach),
-            Geometry::Mesh(m) => {
-                let start = tris.len();
-                m.candidates(&local, reach, tris);
-                tris.len() > start
-            }
+            Geometry::Primitive(g) => Some(g.candidate_distance(&local)).filter(|d| *d <= reach),
+            Geometry::Mesh(m) => m.candidates(&local, reach, tris),
         }
     }
 
     /// [`Wall::touches`] restricted, for a mesh, to the triangles `tris`
-    /// (from [`Wall::candidates`]); a primitive ignores them.
-    pub fn touches_among(&self, p: &Vector3<f64>, reach: f64, tris: &[u32], out: &mut Vec<Touch>) {
+    /// (from [`Wall::candidates`]); a primitive ignores them. Returns the
+    /// candidate distance (as [`Wall::candidates`] measures it) of the
+    /// nearest of them, in reach or not: a DEM can renew its bound on when
+    /// the particle may next come within reach.
+    pub fn touches_among(
+        &self,
+        p: &Vector3<f64>,
+        reach: f64,
+        tris: &[u32],
+        out: &mut Vec<Touch>,
+    ) -> f64 {
         let local = self.rotation.inverse() * (p - self.translation);
         match &self.geometry {
-            Geometry::Primitive(g) => {
-                if let Some(t) = g.touch(&local).filter(|t| t.distance <= reach) {
-                    out.push(self.to_world(t));
+            Geometry::Primitive(g) => match g.touch(&local) {
+                Some(t) => {
+                    if t.distance <= reach {
+                        out.push(self.to_world(t));
+                    }
+                    t.distance
                 }
-            }
+                // Beyond a joined end: no touch, but the rim is this near.
+                None => g.candidate_distance(&local),
+            },
             Geometry::Mesh(m) => {
                 let start = out.len();
-                m.touches_among(&local, reach, tris, out);
+                let nearest = m.touches_among(&local, reach, tris, out);
                 for t in &mut out[start..] {
                     *t = self.to_world(*t);
                 }
+                nearest
             }
         }
     }

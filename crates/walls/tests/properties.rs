@@ -112,6 +112,29 @@ proptest! {
         }
     }
 
+    /// What a DEM's wall candidates rely on: on the particles' side, no
+    /// touch after a move `h` is nearer than the candidate distance less
+    /// `|h|`, across joined ends too (a vessel's cone and cylinder).
+    #[test]
+    fn candidate_distance_bounds_every_later_touch(p in point(), d in (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64),
+                                                    len in 0.0..0.01f64, k in 0usize..10) {
+        let mut all = prims();
+        let joined = [End::Joined; 2];
+        all.push(Primitive::Cylinder { frame: frame(), radius: 0.1, length: 0.15, side: Side::Inside, ends: joined });
+        all.push(Primitive::Frustum { frame: frame(), r0: 0.05, r1: 0.1, length: 0.1, side: Side::Inside, ends: joined });
+        let w = all[k];
+        let dir = Vector3::new(d.0, d.1, d.2);
+        prop_assume!(dir.norm() > 1e-3);
+        let h = len * dir.normalize();
+        let before = w.candidate_distance(&p);
+        prop_assume!(before >= 0.0);
+        if let Some(t) = w.touch(&(p + h)).filter(|t| t.distance >= 0.0) {
+            prop_assert!(t.distance >= before - len - 1e-12, "{} then {}", before, t.distance);
+            // Where there is a touch, it is the candidate distance.
+            prop_assert_eq!(t.distance, w.candidate_distance(&(p + h)));
+        }
+    }
+
     #[test]
     fn mesh_agrees_with_the_cylinder(p in (0.0..6.3f64, 0.05..0.099f64, 0.02..0.28f64)) {
         let soup = tessellate::cylinder(0.1, 0.3, 96, 6).unwrap();

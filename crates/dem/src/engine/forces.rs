@@ -97,19 +97,41 @@ impl KernelVisitor for Forces<'_> {
         let walls = &d.walls;
         let (wall_start, wall_cand) = (&d.wall_start, &d.wall_cand);
         let (tri_start, tri_cand) = (&d.tri_start, &d.tri_cand);
+        let x_wall = &d.x_wall;
+        // Where the build's reach ends beyond the contact reach (as in
+        // `build_wall_candidates`): every wall and triangle not among a
+        // particle's candidates was beyond it where its list was made.
+        let skin = d.cfg.skin;
         let wall_contacts: usize = d
             .wall_out
             .par_iter_mut()
             .zip(d.wall_hist.par_iter_mut())
+            .zip(d.x_clear.par_iter_mut())
+            .zip(d.wall_clear.par_iter_mut())
             .enumerate()
             // One touch buffer per worker, reused: no allocation per
             // particle and step.
-            .map_init(Vec::<Touch>::new, |ts, (i, (out, wh))| {
+            .map_init(Vec::<Touch>::new, |ts, (i, (((out, wh), xc), clear))| {
                 // Most particles are far from every wall: nothing to do.
                 if wall_start[i] == wall_start[i + 1] && wh.is_empty() {
                     *out = (Vector3::zeros(), Vector3::zeros());
                     return 0;
                 }
+                // Most of the rest have moved less than their clearance
+                // since it was measured (`build_wall_candidates`): no wall
+                // in reach this step.
+                let x = p.position[i];
+                if wh.is_empty() && *clear > 0.0 && (x - *xc).norm_squared() < *clear * *clear {
+                    *out = (Vector3::zeros(), Vector3::zeros());
+                    return 0;
+                }
+                let mut nearest = f64::INFINITY;
+                // A static wall's contact can begin within the half step
+                // only if its gap is below dt/2 times the speed towards it,
+                // at most the particle's speed (the kernel's onset gives zero
+                // otherwise): the touches beyond that (and 1 nm) would be
+                // evaluated to nothing. Never beyond the look-ahead of 25 dt.
+                let ahead = (0.5 * dt * vp[i].norm() + 1e-9).min(25.0 * dt);
                 let r = p.radius[i];
                 let m = motion(i);
                 let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
@@ -151,9 +173,10 @@ impl KernelVisitor for Forces<'_> {
                     // impulse (the damping of the half step before first
                     // overlap), not only when overlapping.
                     if moving {
-                        wall.touches(&p.position[i], r + 25.0 * dt, ts);
+                        wall.touches(&x, r + 25.0 * dt, ts);
+                        nearest = f64::NEG_INFINITY;
                     } else {
-                        wall.touches_among(&p.position[i], r + 25.0 * dt, tris, ts);
+                        nearest = nearest.min(wall.touches_among(&x, r + ahead, tris, ts));
                     }
                     for touch in ts.iter() {
                         let overlap = r - touch.distance;
@@ -178,6 +201,12 @@ impl KernelVisitor for Forces<'_> {
                     }
                 }
                 *out = (f, t);
+                // The clearance measured here: the nearest candidate, or the
+                // end of the build's reach for the rest, beyond the contact
+                // reach (and the build's 1 nm against round-off).
+                let beyond = skin - (x - x_wall[i]).norm();
+                *clear = (nearest - r - 25.0 * dt).min(beyond) - 1e-9;
+                *xc = x;
                 touching
             })
             .sum();

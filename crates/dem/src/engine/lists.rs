@@ -38,18 +38,33 @@ impl Dem {
     /// the wall cost per particle-step does not grow with the number of
     /// walls or triangles, and results do not depend on when lists were
     /// made (a restart remakes them all).
+    ///
+    /// With each remade list goes the particle's clearance: how far its
+    /// nearest candidate is beyond the contact reach (`r` plus the
+    /// look-ahead; minus infinity with a moving wall), and where that was
+    /// measured. A touch distance changes by at most the distance moved
+    /// (see [`Wall::candidates`]), so while the particle is within its
+    /// clearance of that point, no wall is in reach and the wall pass skips
+    /// it; a pass that asks the walls measures the clearance again there.
+    /// In a fluidized Wurster bed a fifth of the particles have candidates
+    /// but one in a hundred of those touches a wall.
+    ///
+    /// [`Wall::candidates`]: granflow_walls::Wall::candidates
     pub(super) fn build_wall_candidates(&mut self) {
         let p = &self.particles;
         let n = p.len();
         let walls = self.walls.walls();
         let skin = self.cfg.skin;
         let reach_extra = skin + 25.0 * self.cfg.dt + 1e-9;
+        // The wall pass's reach, and 1 nm more (as `reach_extra`) so that
+        // round-off in the distances never skips a particle in reach.
+        let contact_extra = 25.0 * self.cfg.dt + 1e-9;
         let all = self.wall_lists_stale || self.x_wall.len() != n || self.wall_start.len() != n + 1;
         let keep = |i: usize| {
             !all && (p.position[i] - self.x_wall[i]).norm_squared() <= 0.25 * skin * skin
         };
         // Per particle to remake: (wall, triangles of a mesh wall).
-        type Near = Vec<(u32, Vec<u32>)>;
+        type Near = (Vec<(u32, Vec<u32>)>, f64);
         let lists: Vec<Option<Near>> = (0..n)
             .into_par_iter()
             .map(|i| {
@@ -57,7 +72,8 @@ impl Dem {
                     return None;
                 }
                 let (x, r) = (&p.position[i], p.radius[i]);
-                let mut near: Near = Vec::new();
+                let mut near = Vec::new();
+                let mut clear = f64::INFINITY;
                 for (k, w) in walls.iter().enumerate() {
                     let moving =
                         w.velocity != Vector3::zeros() || w.angular_velocity != Vector3::zeros();
@@ -66,11 +82,13 @@ impl Dem {
                     // under the particle: no triangle list).
                     if moving {
                         near.push((k as u32, Vec::new()));
-                    } else if w.candidates(x, r + reach_extra, &mut tris) {
+                        clear = f64::NEG_INFINITY;
+                    } else if let Some(d) = w.candidates(x, r + reach_extra, &mut tris) {
                         near.push((k as u32, tris));
+                        clear = clear.min(d - r - contact_extra);
                     }
                 }
-                Some(near)
+                Some((near, clear))
             })
             .collect();
         let (mut ws, mut wc, mut ts, mut tc) = (
@@ -83,7 +101,7 @@ impl Dem {
         ts.push(0u32);
         for (i, list) in lists.into_iter().enumerate() {
             match list {
-                Some(near) => {
+                Some((near, clear)) => {
                     for (w, tris) in near {
                         wc.push(w);
                         tc.extend_from_slice(&tris);
@@ -91,6 +109,13 @@ impl Dem {
                     }
                     if i < self.x_wall.len() {
                         self.x_wall[i] = p.position[i];
+                    }
+                    if i < self.wall_clear.len() {
+                        self.wall_clear[i] = clear;
+                        self.x_clear[i] = p.position[i];
+                    } else {
+                        self.wall_clear.push(clear);
+                        self.x_clear.push(p.position[i]);
                     }
                 }
                 None => {
@@ -109,6 +134,11 @@ impl Dem {
         if all {
             self.x_wall = p.position.clone();
         }
+        self.wall_clear.truncate(n);
+        self.x_clear.truncate(n);
+        self.stats.wall_particles = ws.windows(2).filter(|w| w[1] > w[0]).count();
+        self.stats.wall_candidates = wc.len();
+        self.stats.triangle_candidates = tc.len();
         self.wall_start = ws;
         self.wall_cand = wc;
         self.tri_start = ts;

@@ -121,6 +121,12 @@ pub struct Stats {
     pub removed: u64,
     /// Memory re-sorts by cell.
     pub sorts: u64,
+    /// Particles with at least one wall candidate at the last list build.
+    pub wall_particles: usize,
+    /// Particle-wall candidates at the last list build.
+    pub wall_candidates: usize,
+    /// Particle-triangle candidates (of mesh walls) at the last list build.
+    pub triangle_candidates: usize,
 }
 
 type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
@@ -189,6 +195,8 @@ pub struct Dem {
     tri_start: Vec<u32>,
     tri_cand: Vec<u32>,
     x_wall: Vec<Vector3<f64>>,
+    x_clear: Vec<Vector3<f64>>,
+    wall_clear: Vec<f64>,
     wall_lists_stale: bool,
     linear_external: bool,
     v_pred: Vec<Vector3<f64>>,
@@ -278,6 +286,8 @@ impl Dem {
             tri_start: Vec::new(),
             tri_cand: Vec::new(),
             x_wall: Vec::new(),
+            x_clear: Vec::new(),
+            wall_clear: Vec::new(),
             wall_lists_stale: true,
             linear_external: false,
             v_pred: vec![Vector3::zeros(); n],
