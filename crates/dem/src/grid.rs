@@ -9,8 +9,12 @@ pub struct CellGrid {
     lo: Vector3<f64>,
     cell: f64,
     dims: [usize; 3],
-    head: Vec<u32>,
-    next: Vec<u32>,
+    /// `start[c]..start[c + 1]` is cell `c`'s run of `sorted`.
+    start: Vec<u32>,
+    /// The particles in cell order, each cell's in increasing index.
+    sorted: Vec<u32>,
+    /// Each particle's cell.
+    cell_ids: Vec<u32>,
 }
 
 impl CellGrid {
@@ -39,14 +43,15 @@ impl CellGrid {
             lo,
             cell,
             dims,
-            head: vec![u32::MAX; n],
-            next: Vec::new(),
+            start: vec![0; n + 1],
+            sorted: Vec::new(),
+            cell_ids: Vec::new(),
         }
     }
 
     /// Number of cells.
     pub fn cells(&self) -> usize {
-        self.head.len()
+        self.start.len() - 1
     }
 
     #[inline]
@@ -69,17 +74,42 @@ impl CellGrid {
     }
 
     /// All pairs `(i, j)`, `i < j`, closer than `r_i + r_j + skin`, sorted.
+    ///
+    /// The particles are counting-sorted by cell (each cell a contiguous
+    /// run, x fastest), so a particle's 27 neighbour cells are 9 runs of
+    /// three cells along x: independent loads, where a linked list of
+    /// cells would chase one pointer per particle visited.
     pub fn pairs(&mut self, x: &[Vector3<f64>], r: &[f64], skin: f64) -> Vec<(u32, u32)> {
         let n = x.len();
-        self.head.iter_mut().for_each(|h| *h = u32::MAX);
-        self.next.clear();
-        self.next.resize(n, u32::MAX);
-        for i in (0..n).rev() {
-            let c = self.index(self.coords(&x[i]));
-            self.next[i] = self.head[c];
-            self.head[c] = i as u32;
+        let mut ids = std::mem::take(&mut self.cell_ids);
+        ids.clear();
+        ids.extend(x.iter().map(|p| self.index(self.coords(p)) as u32));
+        self.cell_ids = ids;
+        self.start.iter_mut().for_each(|s| *s = 0);
+        for &c in &self.cell_ids {
+            self.start[c as usize + 1] += 1;
+        }
+        for c in 1..self.start.len() {
+            self.start[c] += self.start[c - 1];
+        }
+        self.sorted.clear();
+        self.sorted.resize(n, 0);
+        {
+            // Fill each cell's run in increasing particle index; `start`
+            // is shifted by one cell meanwhile and restored after.
+            let (start, sorted) = (&mut self.start, &mut self.sorted);
+            for (i, &c) in self.cell_ids.iter().enumerate() {
+                let slot = &mut start[c as usize];
+                sorted[*slot as usize] = i as u32;
+                *slot += 1;
+            }
+            for c in (1..start.len()).rev() {
+                start[c] = start[c - 1];
+            }
+            start[0] = 0;
         }
         let this = &*self;
+        let [nx, ny, nz] = this.dims;
         // Each worker appends the pairs of a contiguous run of particles to
         // one vector (no vector per particle), each particle's own sorted;
         // the runs are joined in order, so the list is the same for any
@@ -88,30 +118,25 @@ impl CellGrid {
             .into_par_iter()
             .with_min_len(512)
             .fold(Vec::new, |mut mine: Vec<(u32, u32)>, i| {
-                let start = mine.len();
+                let begin = mine.len();
                 let c = this.coords(&x[i]);
-                for dz in -1i64..=1 {
-                    for dy in -1i64..=1 {
-                        for dx in -1i64..=1 {
-                            let cc = [c[0] as i64 + dx, c[1] as i64 + dy, c[2] as i64 + dz];
-                            if (0..3).any(|k| cc[k] < 0 || cc[k] >= this.dims[k] as i64) {
-                                continue;
-                            }
-                            let mut j = this.head[this.index(cc.map(|v| v as usize))];
-                            while j != u32::MAX {
-                                let ju = j as usize;
-                                if ju > i {
-                                    let reach = r[i] + r[ju] + skin;
-                                    if (x[i] - x[ju]).norm_squared() < reach * reach {
-                                        mine.push((i as u32, j));
-                                    }
+                let (x0, x1) = (c[0].saturating_sub(1), (c[0] + 1).min(nx - 1));
+                for z in c[2].saturating_sub(1)..=(c[2] + 1).min(nz - 1) {
+                    for y in c[1].saturating_sub(1)..=(c[1] + 1).min(ny - 1) {
+                        let (a, b) = (this.index([x0, y, z]), this.index([x1, y, z]));
+                        let run = this.start[a] as usize..this.start[b + 1] as usize;
+                        for &j in &this.sorted[run] {
+                            let ju = j as usize;
+                            if ju > i {
+                                let reach = r[i] + r[ju] + skin;
+                                if (x[i] - x[ju]).norm_squared() < reach * reach {
+                                    mine.push((i as u32, j));
                                 }
-                                j = this.next[ju];
                             }
                         }
                     }
                 }
-                mine[start..].sort_unstable();
+                mine[begin..].sort_unstable();
                 mine
             })
             .reduce(Vec::new, |mut a, mut b| {
