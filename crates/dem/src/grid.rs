@@ -9,12 +9,13 @@ pub struct CellGrid {
     lo: Vector3<f64>,
     cell: f64,
     dims: [usize; 3],
-    /// `start[c]..start[c + 1]` is cell `c`'s run of `sorted`.
+    /// `start[c]..start[c + 1]` is the run of `sorted` of cell `c` of the
+    /// particles' box at the last search.
     start: Vec<u32>,
     /// The particles in cell order, each cell's in increasing index.
     sorted: Vec<u32>,
-    /// Each particle's cell.
-    cell_ids: Vec<u32>,
+    /// Each particle's cell coordinates.
+    cell_xyz: Vec<[u32; 3]>,
 }
 
 impl CellGrid {
@@ -38,20 +39,19 @@ impl CellGrid {
             .map(|k| span[k] / dims[k] as f64)
             .fold(f64::INFINITY, f64::min)
             .max(cell.min(span.min()));
-        let n = dims[0] * dims[1] * dims[2];
         Self {
             lo,
             cell,
             dims,
-            start: vec![0; n + 1],
+            start: Vec::new(),
             sorted: Vec::new(),
-            cell_ids: Vec::new(),
+            cell_xyz: Vec::new(),
         }
     }
 
     /// Number of cells.
     pub fn cells(&self) -> usize {
-        self.start.len() - 1
+        self.dims.iter().product()
     }
 
     #[inline]
@@ -78,16 +78,34 @@ impl CellGrid {
     /// The particles are counting-sorted by cell (each cell a contiguous
     /// run, x fastest), so a particle's 27 neighbour cells are 9 runs of
     /// three cells along x: independent loads, where a linked list of
-    /// cells would chase one pointer per particle visited.
+    /// cells would chase one pointer per particle visited. Only the cells
+    /// of the box the particles span are counted (a bed fills the bottom of
+    /// a tall chamber): the same cells and neighbours, so the same pairs.
     pub fn pairs(&mut self, x: &[Vector3<f64>], r: &[f64], skin: f64) -> Vec<(u32, u32)> {
         let n = x.len();
-        let mut ids = std::mem::take(&mut self.cell_ids);
-        ids.clear();
-        ids.extend(x.iter().map(|p| self.index(self.coords(p)) as u32));
-        self.cell_ids = ids;
-        self.start.iter_mut().for_each(|s| *s = 0);
-        for &c in &self.cell_ids {
-            self.start[c as usize + 1] += 1;
+        if n == 0 {
+            return Vec::new();
+        }
+        let mut xyz = std::mem::take(&mut self.cell_xyz);
+        xyz.clear();
+        xyz.extend(x.iter().map(|p| self.coords(p).map(|c| c as u32)));
+        self.cell_xyz = xyz;
+        let (mut b0, mut b1) = ([u32::MAX; 3], [0u32; 3]);
+        for c in &self.cell_xyz {
+            for k in 0..3 {
+                b0[k] = b0[k].min(c[k]);
+                b1[k] = b1[k].max(c[k]);
+            }
+        }
+        let m = [0, 1, 2].map(|k| (b1[k] - b0[k] + 1) as usize);
+        let local = |c: [u32; 3]| -> usize {
+            (((c[2] - b0[2]) as usize * m[1]) + (c[1] - b0[1]) as usize) * m[0]
+                + (c[0] - b0[0]) as usize
+        };
+        self.start.clear();
+        self.start.resize(m[0] * m[1] * m[2] + 1, 0);
+        for &c in &self.cell_xyz {
+            self.start[local(c) + 1] += 1;
         }
         for c in 1..self.start.len() {
             self.start[c] += self.start[c - 1];
@@ -98,8 +116,8 @@ impl CellGrid {
             // Fill each cell's run in increasing particle index; `start`
             // is shifted by one cell meanwhile and restored after.
             let (start, sorted) = (&mut self.start, &mut self.sorted);
-            for (i, &c) in self.cell_ids.iter().enumerate() {
-                let slot = &mut start[c as usize];
+            for (i, &c) in self.cell_xyz.iter().enumerate() {
+                let slot = &mut start[local(c)];
                 sorted[*slot as usize] = i as u32;
                 *slot += 1;
             }
@@ -109,7 +127,6 @@ impl CellGrid {
             start[0] = 0;
         }
         let this = &*self;
-        let [nx, ny, nz] = this.dims;
         // Each worker appends the pairs of a contiguous run of particles to
         // one vector (no vector per particle), each particle's own sorted;
         // the runs are joined in order, so the list is the same for any
@@ -119,11 +136,15 @@ impl CellGrid {
             .with_min_len(512)
             .fold(Vec::new, |mut mine: Vec<(u32, u32)>, i| {
                 let begin = mine.len();
-                let c = this.coords(&x[i]);
-                let (x0, x1) = (c[0].saturating_sub(1), (c[0] + 1).min(nx - 1));
-                for z in c[2].saturating_sub(1)..=(c[2] + 1).min(nz - 1) {
-                    for y in c[1].saturating_sub(1)..=(c[1] + 1).min(ny - 1) {
-                        let (a, b) = (this.index([x0, y, z]), this.index([x1, y, z]));
+                let c = this.cell_xyz[i];
+                // The neighbour cells within the particles' box (the rest
+                // are empty).
+                let lo = |k: usize| c[k].saturating_sub(1).max(b0[k]);
+                let hi = |k: usize| (c[k] + 1).min(b1[k]);
+                for z in lo(2)..=hi(2) {
+                    for y in lo(1)..=hi(1) {
+                        let a = local([lo(0), y, z]);
+                        let b = local([hi(0), y, z]);
                         let run = this.start[a] as usize..this.start[b + 1] as usize;
                         for &j in &this.sorted[run] {
                             let ju = j as usize;
