@@ -214,7 +214,8 @@ impl KernelVisitor for Forces<'_> {
         // Accumulate in a fixed order, then the second half kick.
         let g = d.cfg.gravity;
         let (kick, rotation, h) = (self.kick, d.cfg.rotation, 0.5 * dt);
-        let (inc_start, inc, pair_out, wall_out) = (&d.inc_start, &d.inc, &d.pair_out, &d.wall_out);
+        let (inc_start, inc, own_start) = (&d.inc_start, &d.inc, &d.own_start);
+        let (pair_out, wall_out) = (&d.pair_out, &d.wall_out);
         let linear = d.linear_external;
         let vp = &d.v_pred;
         let pm = &mut d.particles;
@@ -241,15 +242,16 @@ impl KernelVisitor for Forces<'_> {
                     *vi += vp[i] * dt;
                 }
                 let mut ts = et[i] + wall_out[i].1;
-                for &(k, is_a) in &inc[inc_start[i] as usize..inc_start[i + 1] as usize] {
-                    let (pf, ta, tb) = pair_out[k as usize];
-                    if is_a {
-                        fs += pf;
-                        ts += ta;
-                    } else {
-                        fs -= pf;
-                        ts += tb;
-                    }
+                // In pair order: the pairs (j, i), j < i, come before the
+                // run of i's own (i, j) in the sorted list.
+                for &k in &inc[inc_start[i] as usize..inc_start[i + 1] as usize] {
+                    let (pf, _, tb) = &pair_out[k as usize];
+                    fs -= pf;
+                    ts += tb;
+                }
+                for (pf, ta, _) in &pair_out[own_start[i] as usize..own_start[i + 1] as usize] {
+                    fs += pf;
+                    ts += ta;
                 }
                 *f = fs;
                 *t = ts;

@@ -147,24 +147,27 @@ impl Dem {
     }
 
     /// Make `new` (sorted, `i < j`) the pair list with its histories: the
-    /// incidence lists and per-pair properties that the force pass reads.
+    /// incidence lists that the force sum reads (each particle's pairs as
+    /// the second particle, and the run of its own).
     pub(super) fn install_pairs(&mut self, new: Vec<(u32, u32)>, hist: Vec<ContactHistory>) {
         let p = &self.particles;
         let n = p.len();
+        // A particle's pairs as the second particle (`j`), by pair index;
+        // as the first (`i`), one run of the sorted list, after those.
         let mut count = vec![0u32; n + 1];
+        let mut own = vec![0u32; n + 1];
         for &(i, j) in &new {
-            count[i as usize + 1] += 1;
+            own[i as usize + 1] += 1;
             count[j as usize + 1] += 1;
         }
         for i in 0..n {
             count[i + 1] += count[i];
+            own[i + 1] += own[i];
         }
         let mut fill = count.clone();
-        let mut inc = vec![(0u32, false); 2 * new.len()];
-        for (k, &(i, j)) in new.iter().enumerate() {
-            inc[fill[i as usize] as usize] = (k as u32, true);
-            fill[i as usize] += 1;
-            inc[fill[j as usize] as usize] = (k as u32, false);
+        let mut inc = vec![0u32; new.len()];
+        for (k, &(_, j)) in new.iter().enumerate() {
+            inc[fill[j as usize] as usize] = k as u32;
             fill[j as usize] += 1;
         }
         // Every slot is written by the pair pass before the sum reads it:
@@ -177,5 +180,6 @@ impl Dem {
         self.hist = hist;
         self.inc_start = count;
         self.inc = inc;
+        self.own_start = own;
     }
 }
