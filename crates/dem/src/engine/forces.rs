@@ -7,6 +7,9 @@
 
 use super::*;
 
+/// Particles per parallel job of the wall pass.
+const WALL_RUN: usize = 256;
+
 impl Dem {
     /// The velocities predicted to the full step from the last force,
     /// `v + dt/2 F/m` (and `w`), which the contacts see. The step computes
@@ -102,111 +105,130 @@ impl KernelVisitor for Forces<'_> {
         // `build_wall_candidates`): every wall and triangle not among a
         // particle's candidates was beyond it where its list was made.
         let skin = d.cfg.skin;
+        // One particle with candidates: its wall force, torque and touches.
+        let one = |ts: &mut Vec<Touch>,
+                   i: usize,
+                   out: &mut (Vector3<f64>, Vector3<f64>),
+                   wh: &mut WallHist,
+                   xc: &mut Vector3<f64>,
+                   clear: &mut f64|
+         -> usize {
+            // Most of the rest have moved less than their clearance
+            // since it was measured (`build_wall_candidates`): no wall
+            // in reach this step.
+            let x = p.position[i];
+            if wh.is_empty() && *clear > 0.0 && (x - *xc).norm_squared() < *clear * *clear {
+                *out = (Vector3::zeros(), Vector3::zeros());
+                return 0;
+            }
+            let mut nearest = f64::INFINITY;
+            // A static wall's contact can begin within the half step
+            // only if its gap is below dt/2 times the speed towards it,
+            // at most the particle's speed (the kernel's onset gives zero
+            // otherwise): the touches beyond that (and 1 nm) would be
+            // evaluated to nothing. Never beyond the look-ahead of 25 dt.
+            let ahead = (0.5 * dt * vp[i].norm() + 1e-9).min(25.0 * dt);
+            let r = p.radius[i];
+            let m = motion(i);
+            let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
+            // The last step's histories (a particle touches a few walls
+            // at most), then the same buffer refilled: no allocation once
+            // warm, and no copy for the many particles touching no wall.
+            // (The buffer is only initialised when there is history: a
+            // 448-byte fill per particle and step cost 14 % of a step.)
+            let n_old = wh.len().min(8);
+            let buf;
+            let old: &[(u32, u32, ContactHistory)] = if n_old == 0 {
+                &[]
+            } else {
+                let mut b = [(u32::MAX, 0u32, ContactHistory::default()); 8];
+                b[..n_old].copy_from_slice(&wh[..n_old]);
+                buf = b;
+                &buf[..n_old]
+            };
+            wh.clear();
+            let pair = PairProperties {
+                r_eff: r,
+                m_eff: p.mass[i],
+                e_eff: e_pw,
+                g_eff: g_pw,
+                radius_a: r,
+                radius_b: 0.0,
+                i_roll: 1.4 * p.mass[i] * r * r,
+            };
+            let mut touching = 0;
+            let (c0, c1) = (wall_start[i] as usize, wall_start[i + 1] as usize);
+            for slot in c0..c1 {
+                let wi = wall_cand[slot] as usize;
+                let wall = &walls.walls()[wi];
+                let moving =
+                    wall.velocity != Vector3::zeros() || wall.angular_velocity != Vector3::zeros();
+                let tris = &tri_cand[tri_start[slot] as usize..tri_start[slot + 1] as usize];
+                ts.clear();
+                // As for pairs: within the look-ahead of the onset
+                // impulse (the damping of the half step before first
+                // overlap), not only when overlapping.
+                if moving {
+                    wall.touches(&x, r + 25.0 * dt, ts);
+                    nearest = f64::NEG_INFINITY;
+                } else {
+                    nearest = nearest.min(wall.touches_among(&x, r + ahead, tris, ts));
+                }
+                for touch in ts.iter() {
+                    let overlap = r - touch.distance;
+                    let mut hist = old
+                        .iter()
+                        .find(|(w, fe, _)| *w == wi as u32 && *fe == touch.feature)
+                        .map(|x| x.2)
+                        .unwrap_or_default();
+                    let kin = ContactKinematics::sphere_wall(
+                        &m,
+                        touch.normal,
+                        overlap,
+                        wall.velocity_at(&touch.point),
+                    );
+                    let cf = k.evaluate(&pair, &kin, &mut hist, dt);
+                    f += cf.force;
+                    t += cf.torque_a;
+                    touching += usize::from(cf.normal_force > 0.0);
+                    if overlap > 0.0 {
+                        wh.push((wi as u32, touch.feature, hist));
+                    }
+                }
+            }
+            *out = (f, t);
+            // The clearance measured here: the nearest candidate, or the
+            // end of the build's reach for the rest, beyond the contact
+            // reach (and the build's 1 nm against round-off).
+            let beyond = skin - (x - x_wall[i]).norm();
+            *clear = (nearest - r - 25.0 * dt).min(beyond) - 1e-9;
+            *xc = x;
+            touching
+        };
+        // In runs of particles: most are far from every wall, and their
+        // output is zero and their history empty since their lists were
+        // made (`build_wall_candidates`): nothing to do or write.
         let wall_contacts: usize = d
             .wall_out
-            .par_iter_mut()
-            .zip(d.wall_hist.par_iter_mut())
-            .zip(d.x_clear.par_iter_mut())
-            .zip(d.wall_clear.par_iter_mut())
+            .par_chunks_mut(WALL_RUN)
+            .zip(d.wall_hist.par_chunks_mut(WALL_RUN))
+            .zip(d.x_clear.par_chunks_mut(WALL_RUN))
+            .zip(d.wall_clear.par_chunks_mut(WALL_RUN))
             .enumerate()
             // One touch buffer per worker, reused: no allocation per
             // particle and step.
-            .map_init(Vec::<Touch>::new, |ts, (i, (((out, wh), xc), clear))| {
-                // Most particles are far from every wall: nothing to do.
-                if wall_start[i] == wall_start[i + 1] && wh.is_empty() {
-                    *out = (Vector3::zeros(), Vector3::zeros());
+            .map_init(Vec::<Touch>::new, |ts, (c, (((out, wh), xc), clear))| {
+                let base = c * WALL_RUN;
+                if wall_start[base] == wall_start[base + out.len()] {
                     return 0;
                 }
-                // Most of the rest have moved less than their clearance
-                // since it was measured (`build_wall_candidates`): no wall
-                // in reach this step.
-                let x = p.position[i];
-                if wh.is_empty() && *clear > 0.0 && (x - *xc).norm_squared() < *clear * *clear {
-                    *out = (Vector3::zeros(), Vector3::zeros());
-                    return 0;
-                }
-                let mut nearest = f64::INFINITY;
-                // A static wall's contact can begin within the half step
-                // only if its gap is below dt/2 times the speed towards it,
-                // at most the particle's speed (the kernel's onset gives zero
-                // otherwise): the touches beyond that (and 1 nm) would be
-                // evaluated to nothing. Never beyond the look-ahead of 25 dt.
-                let ahead = (0.5 * dt * vp[i].norm() + 1e-9).min(25.0 * dt);
-                let r = p.radius[i];
-                let m = motion(i);
-                let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
-                // The last step's histories (a particle touches a few walls
-                // at most), then the same buffer refilled: no allocation once
-                // warm, and no copy for the many particles touching no wall.
-                // (The buffer is only initialised when there is history: a
-                // 448-byte fill per particle and step cost 14 % of a step.)
-                let n_old = wh.len().min(8);
-                let buf;
-                let old: &[(u32, u32, ContactHistory)] = if n_old == 0 {
-                    &[]
-                } else {
-                    let mut b = [(u32::MAX, 0u32, ContactHistory::default()); 8];
-                    b[..n_old].copy_from_slice(&wh[..n_old]);
-                    buf = b;
-                    &buf[..n_old]
-                };
-                wh.clear();
-                let pair = PairProperties {
-                    r_eff: r,
-                    m_eff: p.mass[i],
-                    e_eff: e_pw,
-                    g_eff: g_pw,
-                    radius_a: r,
-                    radius_b: 0.0,
-                    i_roll: 1.4 * p.mass[i] * r * r,
-                };
                 let mut touching = 0;
-                let (c0, c1) = (wall_start[i] as usize, wall_start[i + 1] as usize);
-                for slot in c0..c1 {
-                    let wi = wall_cand[slot] as usize;
-                    let wall = &walls.walls()[wi];
-                    let moving = wall.velocity != Vector3::zeros()
-                        || wall.angular_velocity != Vector3::zeros();
-                    let tris = &tri_cand[tri_start[slot] as usize..tri_start[slot + 1] as usize];
-                    ts.clear();
-                    // As for pairs: within the look-ahead of the onset
-                    // impulse (the damping of the half step before first
-                    // overlap), not only when overlapping.
-                    if moving {
-                        wall.touches(&x, r + 25.0 * dt, ts);
-                        nearest = f64::NEG_INFINITY;
-                    } else {
-                        nearest = nearest.min(wall.touches_among(&x, r + ahead, tris, ts));
-                    }
-                    for touch in ts.iter() {
-                        let overlap = r - touch.distance;
-                        let mut hist = old
-                            .iter()
-                            .find(|(w, fe, _)| *w == wi as u32 && *fe == touch.feature)
-                            .map(|x| x.2)
-                            .unwrap_or_default();
-                        let kin = ContactKinematics::sphere_wall(
-                            &m,
-                            touch.normal,
-                            overlap,
-                            wall.velocity_at(&touch.point),
-                        );
-                        let cf = k.evaluate(&pair, &kin, &mut hist, dt);
-                        f += cf.force;
-                        t += cf.torque_a;
-                        touching += usize::from(cf.normal_force > 0.0);
-                        if overlap > 0.0 {
-                            wh.push((wi as u32, touch.feature, hist));
-                        }
+                for k in 0..out.len() {
+                    let i = base + k;
+                    if wall_start[i] < wall_start[i + 1] {
+                        touching += one(ts, i, &mut out[k], &mut wh[k], &mut xc[k], &mut clear[k]);
                     }
                 }
-                *out = (f, t);
-                // The clearance measured here: the nearest candidate, or the
-                // end of the build's reach for the rest, beyond the contact
-                // reach (and the build's 1 nm against round-off).
-                let beyond = skin - (x - x_wall[i]).norm();
-                *clear = (nearest - r - 25.0 * dt).min(beyond) - 1e-9;
-                *xc = x;
                 touching
             })
             .sum();

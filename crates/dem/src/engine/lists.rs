@@ -139,6 +139,15 @@ impl Dem {
         self.stats.wall_particles = ws.windows(2).filter(|w| w[1] > w[0]).count();
         self.stats.wall_candidates = wc.len();
         self.stats.triangle_candidates = tc.len();
+        // A particle without candidates touches no wall until its list is
+        // remade (a touching one has the wall among them): its output and
+        // history are cleared here once, and the wall pass skips it.
+        for i in 0..n {
+            if ws[i] == ws[i + 1] {
+                self.wall_out[i] = (Vector3::zeros(), Vector3::zeros());
+                self.wall_hist[i].clear();
+            }
+        }
         self.wall_start = ws;
         self.wall_cand = wc;
         self.tri_start = ts;
