@@ -218,18 +218,9 @@ fn particle_wedged_under_the_draft_tube_rim() {
 fn a_particle_crossing_a_joined_edge_meets_the_next_wall() {
     use granflow_walls::{End, Side};
     let cfg = DemConfig {
-        dt: 2e-6,
         // Half a skin (1 mm) is more than the particle moves here.
         skin: 2e-3,
-        gravity: Vector3::zeros(),
-        lo: Vector3::repeat(-0.05),
-        hi: Vector3::repeat(0.05),
-        material: granflow_contact::paper::material(),
-        wall: WallMaterial::Rigid,
-        leaving: Leaving::Error,
-        sort_every: 20,
-        rotation: true,
-        max_initial_overlap: 0.05,
+        ..cfg(Vector3::repeat(-0.05), Vector3::repeat(0.05), 0.0)
     };
     let mut walls = WallSet::new();
     // Cone from r = 30 mm at z = -40 mm to r = 40 mm at the joint z = 0

@@ -298,21 +298,10 @@ impl Primitive {
                 inner,
                 outer,
             } => Some(thin(&frame, p, (0.0, inner), (0.0, outer), [0, 1, 2])),
-            Self::Cylinder {
-                frame,
-                radius,
-                length,
-                side,
-                ends,
-            } => shell(&frame, p, (0.0, radius), (length, radius), side, ends),
-            Self::Frustum {
-                frame,
-                r0,
-                r1,
-                length,
-                side,
-                ends,
-            } => shell(&frame, p, (0.0, r0), (length, r1), side, ends),
+            Self::Cylinder { .. } | Self::Frustum { .. } => {
+                let (frame, a, b, side, ends) = self.as_shell()?;
+                shell(&frame, p, a, b, side, ends)
+            }
             Self::Tube {
                 frame,
                 inner,
@@ -350,27 +339,36 @@ impl Primitive {
     /// assert!((cyl.candidate_distance(&p) - 5f64.sqrt() * 1e-3).abs() < 1e-15);
     /// ```
     pub fn candidate_distance(&self, p: &Vector3<f64>) -> f64 {
-        let free = [End::Free; 2];
-        let t = match *self {
+        let t = match self.as_shell() {
+            Some((frame, a, b, side, _)) => shell(&frame, p, a, b, side, [End::Free; 2]),
+            None => self.touch(p),
+        };
+        // Only a shell's joined end gives no touch, and free ends give one.
+        t.map_or(f64::INFINITY, |t| t.distance)
+    }
+
+    /// A cylinder or frustum as its meridian segment: frame, the ends
+    /// `(s, rho)`, side and end kinds.
+    #[allow(clippy::type_complexity)]
+    fn as_shell(&self) -> Option<(Frame, (f64, f64), (f64, f64), Side, [End; 2])> {
+        match *self {
             Self::Cylinder {
                 frame,
                 radius,
                 length,
                 side,
-                ..
-            } => shell(&frame, p, (0.0, radius), (length, radius), side, free),
+                ends,
+            } => Some((frame, (0.0, radius), (length, radius), side, ends)),
             Self::Frustum {
                 frame,
                 r0,
                 r1,
                 length,
                 side,
-                ..
-            } => shell(&frame, p, (0.0, r0), (length, r1), side, free),
-            _ => self.touch(p),
-        };
-        // Only a shell's joined end gives no touch, and free ends give one.
-        t.map_or(f64::INFINITY, |t| t.distance)
+                ends,
+            } => Some((frame, (0.0, r0), (length, r1), side, ends)),
+            _ => None,
+        }
     }
 }
 
