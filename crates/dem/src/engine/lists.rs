@@ -65,6 +65,9 @@ impl Dem {
         };
         // Per particle to remake: (wall, triangles of a mesh wall).
         type Near = (Vec<(u32, Vec<u32>)>, f64);
+        // Every particle is remade when the count changed (`all`).
+        self.wall_clear.resize(n, f64::INFINITY);
+        self.x_clear.resize(n, Vector3::zeros());
         let lists: Vec<Option<Near>> = (0..n)
             .into_par_iter()
             .map(|i| {
@@ -110,13 +113,8 @@ impl Dem {
                     if i < self.x_wall.len() {
                         self.x_wall[i] = p.position[i];
                     }
-                    if i < self.wall_clear.len() {
-                        self.wall_clear[i] = clear;
-                        self.x_clear[i] = p.position[i];
-                    } else {
-                        self.wall_clear.push(clear);
-                        self.x_clear.push(p.position[i]);
-                    }
+                    self.wall_clear[i] = clear;
+                    self.x_clear[i] = p.position[i];
                 }
                 None => {
                     for slot in self.wall_start[i] as usize..self.wall_start[i + 1] as usize {
@@ -130,24 +128,21 @@ impl Dem {
                 }
             }
             ws.push(wc.len() as u32);
-        }
-        if all {
-            self.x_wall = p.position.clone();
-        }
-        self.wall_clear.truncate(n);
-        self.x_clear.truncate(n);
-        self.stats.wall_particles = ws.windows(2).filter(|w| w[1] > w[0]).count();
-        self.stats.wall_candidates = wc.len();
-        self.stats.triangle_candidates = tc.len();
-        // A particle without candidates touches no wall until its list is
-        // remade (a touching one has the wall among them): its output and
-        // history are cleared here once, and the wall pass skips it.
-        for i in 0..n {
+            // A particle without candidates touches no wall until its list
+            // is remade (a touching one has the wall among them): its
+            // output and history are cleared here once, and the wall pass
+            // skips it.
             if ws[i] == ws[i + 1] {
                 self.wall_out[i] = (Vector3::zeros(), Vector3::zeros());
                 self.wall_hist[i].clear();
             }
         }
+        if all {
+            self.x_wall = p.position.clone();
+        }
+        self.stats.wall_particles = ws.windows(2).filter(|w| w[1] > w[0]).count();
+        self.stats.wall_candidates = wc.len();
+        self.stats.triangle_candidates = tc.len();
         self.wall_start = ws;
         self.wall_cand = wc;
         self.tri_start = ts;
