@@ -18,19 +18,49 @@ cargo build --release --workspace --bins --examples
 bin=target/release/granflow
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$bin" verify --all --json > "$tmp/verify.jsonl"
+# The verification records (`granflow verify --json`, full settings and the
+# sweeps: about twelve minutes on 2 cores) are kept in book/verify-cache/
+# under a key: the hash of the compiler's version and of every tracked file
+# that can change a result (the code, the scenes, the test data, the fonts).
+# A clean tree whose key matches reuses them; any other tree runs the cases,
+# and a clean one stores what it ran, to be committed with the book.
+cache=book/verify-cache
+inputs=(Cargo.toml Cargo.lock crates src scenes tests examples book/fonts)
+key=""
+if git rev-parse --git-dir >/dev/null 2>&1 \
+  && git diff --quiet HEAD -- "${inputs[@]}" \
+  && [ -z "$(git ls-files --others --exclude-standard -- "${inputs[@]}")" ]; then
+  key=$( { rustc -V; git ls-files -s -- "${inputs[@]}"; } | sha256sum | cut -c1-16)
+fi
+records=(verify sweep walls energy gas heat)
+if [ -n "$key" ] && [ "$(cat "$cache/KEY" 2>/dev/null)" = "$key" ]; then
+  echo "book: verification records from $cache (key $key, $(cat "$cache/WHEN"))"
+  for r in "${records[@]}"; do cp "$cache/$r.jsonl" "$tmp/$r.jsonl"; done
+else
+  echo "book: running the verification cases (key ${key:-none: the tree is not clean})"
+  "$bin" verify --all --json > "$tmp/verify.jsonl"
+  "$bin" verify hertz-normal-impact --sweep --json > "$tmp/sweep.jsonl"
+  "$bin" verify wall-queries --sweep --json > "$tmp/walls.jsonl"
+  "$bin" verify energy-conservation --sweep --json > "$tmp/energy.jsonl"
+  "$bin" verify poiseuille scalar-advection-diffusion --sweep --json > "$tmp/gas.jsonl"
+  "$bin" verify packed-bed-heating --sweep --json > "$tmp/heat.jsonl"
+  if [ -n "$key" ]; then
+    mkdir -p "$cache.new"
+    for r in "${records[@]}"; do cp "$tmp/$r.jsonl" "$cache.new/$r.jsonl"; done
+    echo "$(date -u +%Y-%m-%dT%H:%MZ) on $(nproc) cores, commit $(git rev-parse --short HEAD)" > "$cache.new/WHEN"
+    echo "$key" > "$cache.new/KEY"
+    rm -rf "$cache"
+    mv "$cache.new" "$cache"
+    echo "book: stored the records in $cache (key $key): commit them"
+  fi
+fi
 "$bin" report "$tmp/verify.jsonl" --output "$gen/verify.md"
 target/release/examples/fluidization_plot "$gen/fluidization.png" < "$tmp/verify.jsonl"
-"$bin" verify hertz-normal-impact --sweep --json > "$tmp/sweep.jsonl"
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
-"$bin" verify wall-queries --sweep --json > "$tmp/walls.jsonl"
 "$bin" report "$tmp/walls.jsonl" --output "$gen/walls_sweep.md"
-"$bin" verify energy-conservation --sweep --json > "$tmp/energy.jsonl"
 "$bin" report "$tmp/energy.jsonl" --sweep-knob dt --output "$gen/energy_sweep.md"
-"$bin" verify poiseuille scalar-advection-diffusion --sweep --json > "$tmp/gas.jsonl"
 "$bin" report "$tmp/gas.jsonl" --output "$gen/gas_sweep.md"
 target/release/examples/gas_sweep_plot "$gen/gas_sweep.png" < "$tmp/gas.jsonl"
-"$bin" verify packed-bed-heating --sweep --json > "$tmp/heat.jsonl"
 "$bin" report "$tmp/heat.jsonl" --output "$gen/heat_sweep.md"
 target/release/examples/contact_worked_numbers > "$tmp/numbers.md"
 mv "$tmp/numbers.md" "$gen/contact_numbers.md"

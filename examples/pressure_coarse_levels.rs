@@ -22,6 +22,16 @@ use std::path::Path;
 use granflow::{Scene, checkpoint};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // Inside a pool, as `granflow run` steps a scene: the parallel passes
+    // are then started from a worker of the pool, not injected into it
+    // from outside, which costs more per pass.
+    rayon::ThreadPoolBuilder::new()
+        .build()?
+        .install(|| timed_main().map_err(|e| e.to_string()))?;
+    Ok(())
+}
+
+fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let usage = "usage: SCENE CHECKPOINT STEPS SWEEPS TOL D1 [D2 ...]";
     let scene = Scene::from_file(Path::new(args.get(1).ok_or(usage)?))?;

@@ -6,6 +6,69 @@ use rayon::prelude::*;
 
 use super::planes_per_job;
 
+/// One x-row of a level away from the box's y and z faces: the row's
+/// values and those of its four y/z neighbour rows, each cut to the row's
+/// length, so the interior cells (`1..len - 1`) are read with no bounds
+/// check and no test of the cell's position. Its sums are those of
+/// [`Level::row`] and [`Level::neighbour_sum`] term for term, in the same
+/// order (the results are identical to the bit).
+struct RowView<'a> {
+    p: &'a [f64],
+    p_ym: &'a [f64],
+    p_yp: &'a [f64],
+    p_zm: &'a [f64],
+    p_zp: &'a [f64],
+    g0: &'a [f64],
+    g1: &'a [f64],
+    g1m: &'a [f64],
+    g2: &'a [f64],
+    g2m: &'a [f64],
+}
+
+impl<'a> RowView<'a> {
+    /// The row that starts at cell `base` (its y and z neighbours must
+    /// exist: `0 < j < n1 - 1`, `0 < k < n2 - 1`).
+    #[inline(always)]
+    fn new(lv: &'a Level, p: &'a [f64], base: usize) -> Self {
+        let len = lv.n[0];
+        let (s1, s2) = (lv.n[0], lv.plane());
+        let cut = |v: &'a [f64], start: usize| &v[start..start + len];
+        Self {
+            p: cut(p, base),
+            p_ym: cut(p, base - s1),
+            p_yp: cut(p, base + s1),
+            p_zm: cut(p, base - s2),
+            p_zp: cut(p, base + s2),
+            g0: cut(&lv.g[0], base),
+            g1: cut(&lv.g[1], base),
+            g1m: cut(&lv.g[1], base - s1),
+            g2: cut(&lv.g[2], base),
+            g2m: cut(&lv.g[2], base - s2),
+        }
+    }
+
+    /// [`Level::neighbour_sum`] of interior cell `i` (`0 < i < len - 1`).
+    #[inline(always)]
+    fn neighbour_sum(&self, i: usize) -> f64 {
+        self.g0[i] * self.p[i + 1]
+            + self.g0[i - 1] * self.p[i - 1]
+            + (self.g1[i] * self.p_yp[i] + self.g1m[i] * self.p_ym[i])
+            + (self.g2[i] * self.p_zp[i] + self.g2m[i] * self.p_zm[i])
+    }
+
+    /// [`Level::row`] of active interior cell `i`, with its boundary
+    /// conductance `g_bc`.
+    #[inline(always)]
+    fn row(&self, i: usize, g_bc: f64) -> f64 {
+        let pc = self.p[i];
+        let mut s = g_bc * pc;
+        s += self.g0[i] * (pc - self.p[i + 1]) + self.g0[i - 1] * (pc - self.p[i - 1]);
+        s += self.g1[i] * (pc - self.p_yp[i]) + self.g1m[i] * (pc - self.p_ym[i]);
+        s += self.g2[i] * (pc - self.p_zp[i]) + self.g2m[i] * (pc - self.p_zm[i]);
+        s
+    }
+}
+
 /// One level of the operator.
 #[derive(Debug, Clone)]
 pub struct Level {
@@ -128,6 +191,43 @@ impl Level {
         self.diag = diag;
     }
 
+    /// Whether x-row `j` of z-plane `k` has neighbour rows on all four
+    /// sides and interior cells (a [`RowView`] applies).
+    #[inline]
+    fn interior_row(&self, j: usize, k: usize) -> bool {
+        let n = self.n;
+        n[0] > 2 && j > 0 && j + 1 < n[1] && k > 0 && k + 1 < n[2]
+    }
+
+    /// `(A p)` over one x-row starting at cell `base` (row `j` of plane
+    /// `k`) into `y` (the row's length): [`RowView`] on the interior cells
+    /// of an interior row, [`Level::row`] elsewhere.
+    #[inline(always)]
+    fn row_values(
+        &self,
+        p: &[f64],
+        base: usize,
+        j: usize,
+        k: usize,
+        mut y: impl FnMut(usize, f64),
+    ) {
+        let len = self.n[0];
+        if !self.interior_row(j, k) {
+            for i in 0..len {
+                y(i, self.row(p, base + i, [i, j, k]));
+            }
+            return;
+        }
+        let v = RowView::new(self, p, base);
+        let act = &self.active[base..base + len];
+        let g_bc = &self.g_bc[base..base + len];
+        y(0, self.row(p, base, [0, j, k]));
+        for i in 1..len - 1 {
+            y(i, if act[i] { v.row(i, g_bc[i]) } else { v.p[i] });
+        }
+        y(len - 1, self.row(p, base + len - 1, [len - 1, j, k]));
+    }
+
     /// The diagonal of cell `c`'s row (1 for a closed cell or a pocket).
     pub(crate) fn diagonal(&self, c: usize) -> f64 {
         self.diag[c]
@@ -206,8 +306,8 @@ impl Level {
             .with_min_len(planes_per_job(plane))
             .enumerate()
             .for_each(|(k, ys)| {
-                for (o, yv) in ys.iter_mut().enumerate() {
-                    *yv = self.row(p, k * plane + o, [o % n0, o / n0, k]);
+                for (j, yr) in ys.chunks_exact_mut(n0).enumerate() {
+                    self.row_values(p, k * plane + j * n0, j, k, |i, v| yr[i] = v);
                 }
             });
     }
@@ -226,18 +326,44 @@ impl Level {
                 .with_min_len(planes_per_job(plane))
                 .enumerate()
                 .for_each(|(k, ts)| {
-                    for j in 0..n[1] {
+                    let len = n[0];
+                    // p_c = (b + sum G p_nb) / diag
+                    let update = |c: usize, i: usize, j: usize| {
+                        if self.active[c] {
+                            (b[c] + self.neighbour_sum(p_ro, c, [i, j, k])) * self.inv_diag[c]
+                        } else {
+                            p_ro[c]
+                        }
+                    };
+                    for (j, tr) in ts.chunks_exact_mut(len).enumerate() {
                         let first = (colour + j + k) % 2;
-                        for i in (first..n[0]).step_by(2) {
-                            let o = i + n[0] * j;
-                            let c = k * plane + o;
-                            if !self.active[c] {
-                                ts[o] = p_ro[c];
-                                continue;
+                        let base = k * plane + j * len;
+                        if !self.interior_row(j, k) {
+                            for i in (first..len).step_by(2) {
+                                tr[i] = update(base + i, i, j);
                             }
-                            // p_c = (b + sum G p_nb) / diag
-                            let r = b[c] + self.neighbour_sum(p_ro, c, [i, j, k]);
-                            ts[o] = r * self.inv_diag[c];
+                            continue;
+                        }
+                        // The faces' cells by the general path, the
+                        // interior's by the row view.
+                        if first == 0 {
+                            tr[0] = update(base, 0, j);
+                        }
+                        if (len - 1) % 2 == first {
+                            tr[len - 1] = update(base + len - 1, len - 1, j);
+                        }
+                        let v = RowView::new(self, p_ro, base);
+                        let act = &self.active[base..base + len];
+                        let br = &b[base..base + len];
+                        let inv = &self.inv_diag[base..base + len];
+                        let mut i = 2 - first;
+                        while i + 1 < len {
+                            tr[i] = if act[i] {
+                                (br[i] + v.neighbour_sum(i)) * inv[i]
+                            } else {
+                                v.p[i]
+                            };
+                            i += 2;
                         }
                     }
                 });
@@ -247,11 +373,16 @@ impl Level {
             .with_min_len(planes_per_job(plane))
             .enumerate()
             .for_each(|(k, (ps, ts))| {
-                for j in 0..n[1] {
-                    let first = (colour + j + k) % 2;
-                    for i in (first..n[0]).step_by(2) {
-                        let o = i + n[0] * j;
-                        ps[o] = ts[o];
+                let len = n[0];
+                for (j, (pr, tr)) in ps
+                    .chunks_exact_mut(len)
+                    .zip(ts.chunks_exact(len))
+                    .enumerate()
+                {
+                    let mut i = (colour + j + k) % 2;
+                    while i < len {
+                        pr[i] = tr[i];
+                        i += 2;
                     }
                 }
             });
@@ -313,10 +444,8 @@ impl Level {
                     for j in 0..n1 {
                         let row_start = k * plane + j * n0;
                         let coarse_row = &mut os[j / 2 * cn[0]..];
-                        for i in 0..n0 {
-                            let c = row_start + i;
-                            coarse_row[i / 2] += b[c] - self.row(x, c, [i, j, k]);
-                        }
+                        let br = &b[row_start..row_start + n0];
+                        self.row_values(x, row_start, j, k, |i, v| coarse_row[i / 2] += br[i] - v);
                     }
                 }
             });
