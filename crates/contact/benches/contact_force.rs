@@ -1,6 +1,9 @@
 //! Contact-force evaluations per second: Hertz-Mindlin with history, the
 //! linear spring-dashpot, and the cost of run-time dispatch per call against
-//! a monomorphised loop (`ContactModel::dispatch`).
+//! a monomorphised loop (`ContactModel::dispatch`); and the floor under
+//! them: what one square root and one division cost on this machine, in a
+//! dependent chain (latency) and in independent streams (throughput), to
+//! bound a kernel whose every contact needs a few of each.
 //!
 //! `cargo bench -p granflow-contact --bench contact_force`
 
@@ -119,5 +122,67 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// Operations per sample of the floating-point floor.
+const OPS: usize = 4096;
+
+/// The latency and throughput of `sqrt` and of a division, each step
+/// with an addition of 1 (which keeps the values in range; a chain of
+/// additions alone gives its share). Each element is one operation.
+fn floor(c: &mut Criterion) {
+    let mut g = c.benchmark_group("floating_point_floor");
+    g.throughput(Throughput::Elements(OPS as u64));
+    g.bench_function("add_chain", |b| {
+        b.iter(|| {
+            let mut x = black_box(1.1f64);
+            for _ in 0..OPS {
+                x = x * 0.999_999 + 1e-9;
+            }
+            black_box(x)
+        })
+    });
+    g.bench_function("sqrt_chain", |b| {
+        b.iter(|| {
+            let mut x = black_box(1.1f64);
+            for _ in 0..OPS {
+                x = (x + 1.0).sqrt();
+            }
+            black_box(x)
+        })
+    });
+    g.bench_function("div_chain", |b| {
+        b.iter(|| {
+            let mut x = black_box(1.1f64);
+            for _ in 0..OPS {
+                x = 1.0 / (x + 1.0);
+            }
+            black_box(x)
+        })
+    });
+    // Eight independent chains: the unit's throughput.
+    g.bench_function("sqrt_streams", |b| {
+        b.iter(|| {
+            let mut x = black_box([1.1f64, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8]);
+            for _ in 0..OPS / 8 {
+                for v in &mut x {
+                    *v = (*v + 1.0).sqrt();
+                }
+            }
+            black_box(x)
+        })
+    });
+    g.bench_function("div_streams", |b| {
+        b.iter(|| {
+            let mut x = black_box([1.1f64, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8]);
+            for _ in 0..OPS / 8 {
+                for v in &mut x {
+                    *v = 1.0 / (*v + 1.0);
+                }
+            }
+            black_box(x)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench, floor);
 criterion_main!(benches);

@@ -121,8 +121,17 @@ proptest! {
             prop_assert!(f.normal_force >= 0.0);
             prop_assert!(f.force.dot(&k.normal) >= -1e-12 * f.force.norm());
             let ft = f.force - k.normal * f.force.dot(&k.normal);
-            // Coulomb: |F_t| <= mu F_n, to rounding (1e-12 relative).
-            prop_assert!(ft.norm() <= m.spec().friction * f.normal_force * (1.0 + 1e-12) + 1e-300);
+            // Coulomb: |F_t| <= mu F_n, to rounding (1e-12 relative), and
+            // to the rounding of the projection that recovers F_t from the
+            // total force here (a few ulps of |F|: with mu = 0 the kernel's
+            // tangential force is exactly zero, but the projection of the
+            // normal force leaves about 1e-16 |F|; 1e-15 |F| bounds it).
+            prop_assert!(
+                ft.norm()
+                    <= m.spec().friction * f.normal_force * (1.0 + 1e-12)
+                        + 1e-15 * f.force.norm()
+                        + 1e-300
+            );
             // The history stays in the tangent plane.
             prop_assert!(h.tangential.dot(&k.normal).abs() <= 1e-12 * h.tangential.norm() + 1e-300);
             prop_assert!(f.force.iter().all(|x| x.is_finite()));
