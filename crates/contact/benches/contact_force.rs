@@ -7,7 +7,10 @@
 //!
 //! `cargo bench -p granflow-contact --bench contact_force`
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+};
 use granflow_contact::paper;
 use granflow_contact::*;
 use nalgebra::Vector3;
@@ -125,62 +128,47 @@ fn bench(c: &mut Criterion) {
 /// Operations per sample of the floating-point floor.
 const OPS: usize = 4096;
 
+/// One dependent chain of `OPS` steps `x <- op(x)`: the latency of `op`.
+fn chain(g: &mut BenchmarkGroup<'_, WallTime>, name: &str, op: impl Fn(f64) -> f64) {
+    g.bench_function(name, |b| {
+        b.iter(|| {
+            let mut x = black_box(1.1f64);
+            for _ in 0..OPS {
+                x = op(x);
+            }
+            black_box(x)
+        })
+    });
+}
+
+/// Eight independent chains of `OPS / 8` steps each: the throughput of
+/// `op`.
+fn streams(g: &mut BenchmarkGroup<'_, WallTime>, name: &str, op: impl Fn(f64) -> f64) {
+    g.bench_function(name, |b| {
+        b.iter(|| {
+            let mut x = black_box([1.1f64, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8]);
+            for _ in 0..OPS / 8 {
+                for v in &mut x {
+                    *v = op(*v);
+                }
+            }
+            black_box(x)
+        })
+    });
+}
+
 /// The latency and throughput of `sqrt` and of a division, each step
 /// with an addition of 1 (which keeps the values in range; a chain of
-/// additions alone gives its share). Each element is one operation.
+/// products and additions alone gives their share). Each element is one
+/// operation.
 fn floor(c: &mut Criterion) {
     let mut g = c.benchmark_group("floating_point_floor");
     g.throughput(Throughput::Elements(OPS as u64));
-    g.bench_function("add_chain", |b| {
-        b.iter(|| {
-            let mut x = black_box(1.1f64);
-            for _ in 0..OPS {
-                x = x * 0.999_999 + 1e-9;
-            }
-            black_box(x)
-        })
-    });
-    g.bench_function("sqrt_chain", |b| {
-        b.iter(|| {
-            let mut x = black_box(1.1f64);
-            for _ in 0..OPS {
-                x = (x + 1.0).sqrt();
-            }
-            black_box(x)
-        })
-    });
-    g.bench_function("div_chain", |b| {
-        b.iter(|| {
-            let mut x = black_box(1.1f64);
-            for _ in 0..OPS {
-                x = 1.0 / (x + 1.0);
-            }
-            black_box(x)
-        })
-    });
-    // Eight independent chains: the unit's throughput.
-    g.bench_function("sqrt_streams", |b| {
-        b.iter(|| {
-            let mut x = black_box([1.1f64, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8]);
-            for _ in 0..OPS / 8 {
-                for v in &mut x {
-                    *v = (*v + 1.0).sqrt();
-                }
-            }
-            black_box(x)
-        })
-    });
-    g.bench_function("div_streams", |b| {
-        b.iter(|| {
-            let mut x = black_box([1.1f64, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8]);
-            for _ in 0..OPS / 8 {
-                for v in &mut x {
-                    *v = 1.0 / (*v + 1.0);
-                }
-            }
-            black_box(x)
-        })
-    });
+    chain(&mut g, "add_chain", |x| x * 0.999_999 + 1e-9);
+    chain(&mut g, "sqrt_chain", |x| (x + 1.0).sqrt());
+    chain(&mut g, "div_chain", |x| 1.0 / (x + 1.0));
+    streams(&mut g, "sqrt_streams", |x| (x + 1.0).sqrt());
+    streams(&mut g, "div_streams", |x| 1.0 / (x + 1.0));
     g.finish();
 }
 
