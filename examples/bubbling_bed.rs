@@ -9,7 +9,8 @@
 //! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [frozen|every-step] [PTOL]`
 //! (how often the drag law is evaluated, frozen by default as in the
 //! scenes; the pressure solve's relative
-//! tolerance, 1e-8 by default, its absolute one a tenth of it in 1/s).
+//! tolerance, 1e-6 by default as in the scenes, its absolute one a tenth
+//! of it in 1/s).
 //! The end also gives the gas step's split by stage and its mean CG
 //! iterations and sub-steps.
 
@@ -34,7 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             return Err(format!("drag update {other:?}: expected every-step or frozen").into());
         }
     };
-    let ptol: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1e-8);
+    let ptol: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1e-6);
     let (r, rho_p) = (1.5e-3, 1500.0);
     let (w, l, h) = (0.108, 0.3, 0.006);
     let mut walls = WallSet::new();

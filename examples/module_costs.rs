@@ -93,8 +93,12 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     };
     // With a swap, the gas adjusts once; every variant starts from that
     // state (a restart is bit-identical).
+    // Restored as a fork, so that a checkpoint written at other solver
+    // tolerances (or another DEM step, drag law or spray zone, the keys a
+    // fork may change) is timed at the scene's; the keys that differ are
+    // printed once.
     let bytes = if momentum.is_some() {
-        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        let (mut sim, _) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
         swap(&mut sim);
         for _ in 0..intervals {
             sim.step()?;
@@ -103,8 +107,12 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     } else {
         bytes
     };
+    let printed = std::cell::Cell::new(false);
     let restore = || -> Result<Simulation, Box<dyn std::error::Error>> {
-        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        let (mut sim, forked) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
+        if !printed.replace(true) {
+            forked.iter().for_each(|key| println!("forked: {key}"));
+        }
         swap(&mut sim);
         Ok(sim)
     };

@@ -9,7 +9,7 @@
 //!
 //! `SWEEPS` is the red-black sweeps before and after each coarse correction
 //! (the solver's default is 2), `TOL` the relative tolerance of the CG
-//! (the scenes' default is 1e-8); both may be comma-separated lists, and
+//! (the scenes' default is 1e-6, 1e-8 until 2026-12-17); both may be comma-separated lists, and
 //! every combination with every `D` is run. The last column is the largest difference
 //! of the gas velocity on the faces from the first row's, over the first
 //! row's largest speed, at the end of the steps: the error a setting adds,
@@ -69,7 +69,9 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     for (sweeps, tol, d) in settings {
-        let mut sim = checkpoint::from_bytes(&bytes, scene.clone(), ckpt)?;
+        // As a fork: the scene's tolerances may differ from the
+        // checkpoint's (each row sets its own).
+        let (mut sim, _) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
         let gas = sim.engine.gas_mut().ok_or("the scene has no gas")?;
         gas.pressure_solver_mut().direct_cells = d;
         gas.pressure_solver_mut().sweeps = sweeps;

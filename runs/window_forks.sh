@@ -11,9 +11,10 @@
 #   base/    the scene itself for SPAN s from there (`--fork`, no key changed);
 #   base2/   the base's next SPAN s, restarted from base/'s checkpoint: the
 #            window-to-window scatter a variant's difference must exceed;
-#   dt4/, beetstra/, centre/, ptol6/   the scene with one key changed (DEM
+#   dt4/, beetstra/, centre/, ptol8/   the scene with one key changed (DEM
 #            step 4e-6 s, Beetstra drag, the void fraction at the centre, the
-#            pressure solve's relative tolerance 1e-6 for 1e-8), each SPAN s
+#            pressure solve's relative tolerance 1e-8, the default until
+#            2026-12-17, for 1e-6), each SPAN s
 #            from the same state;
 # then the table of the windows (examples/fork_window.rs) as ROOT/windows.md.
 # Each run's log is ROOT/NAME.log. The runs go one after another (a second
@@ -40,7 +41,7 @@ variant() { # name sed-expression
 variant dt4 's/^dem_dt = 2.0e-6 /dem_dt = 4.0e-6 /'
 variant beetstra 's/^drag = "gidaspow" /drag = "beetstra" /'
 variant centre 's/^void_fraction = "divided"/void_fraction = "centre"/'
-variant ptol6 's/^void_fraction = "divided"/void_fraction = "divided"\npressure_tolerance = 1.0e-6/'
+variant ptol8 's/^void_fraction = "divided"/void_fraction = "divided"\npressure_tolerance = 1.0e-8/'
 run() { # name scene duration restart [--fork]
   local name=$1 sc=$2 dur=$3 from=$4
   shift 4
@@ -51,14 +52,14 @@ run() { # name scene duration restart [--fork]
 run start "$scene" "$t0" "$ckpt" --fork
 run base "$scene" "$t1" "$ckpt" --fork
 run base2 "$scene" "$t2" "$root/base/checkpoint.ckpt"
-for v in dt4 ptol6 beetstra centre; do
+for v in dt4 ptol8 beetstra centre; do
   run "$v" "$root/$v.toml" "$t1" "$ckpt" --fork
 done
 target/release/examples/fork_window \
   "base" "$root/start" "$root/base" \
   "base, the next window" "$root/base" "$root/base2" \
   "DEM step 4e-6 s" "$root/start" "$root/dt4" \
-  "pressure tolerance 1e-6" "$root/start" "$root/ptol6" \
+  "pressure tolerance 1e-8" "$root/start" "$root/ptol8" \
   "Beetstra drag" "$root/start" "$root/beetstra" \
   "void fraction at the centre" "$root/start" "$root/centre" > "$root/windows.md.tmp"
 mv "$root/windows.md.tmp" "$root/windows.md"

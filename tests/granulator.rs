@@ -79,11 +79,17 @@ fn coupled_run_balances() {
     for _ in 0..20 {
         s.step().expect("steps");
         // Gas volume: plate + nozzle = outlet + accumulation, to the
-        // pressure solve's tolerance (relative 1e-8 of the right-hand side:
-        // the balance closes to about that, far above round-off).
+        // pressure solve's tolerance, far above round-off: the balance's
+        // relative residual stays below the solve's relative tolerance on
+        // the right-hand side (measured: 3.9e-7 at the default 1e-6, 1.9e-9
+        // at 1e-8).
         worst = worst.max(s.last.gas.relative_residual().abs());
     }
-    assert!(worst < 1e-6, "gas volume balance off by {worst:e}");
+    let tolerance = s.scene.gas.pressure_tolerance;
+    assert!(
+        worst < tolerance,
+        "gas volume balance off by {worst:e} (solve tolerance {tolerance:e})"
+    );
     assert_eq!(s.dem().particles.len(), n, "particle count changed");
     let t = s.spray.as_ref().unwrap().totals;
     assert!(t.sprayed > 0.0);

@@ -439,7 +439,7 @@ fn fork_restarts_with_changed_models() {
         .replace("length = 0.03\n", "length = 0.025\n")
         .replace(
             "[gas]\n",
-            "[gas]\ndrag = \"beetstra\"\npressure_tolerance = 1e-6\n",
+            "[gas]\ndrag = \"beetstra\"\npressure_tolerance = 1e-7\n",
         );
     let scene = temp("fork.toml");
     std::fs::write(&scene, &variant).unwrap();

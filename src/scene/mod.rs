@@ -242,7 +242,8 @@ pub struct GasSection {
     /// Sub-steps a gas step may take where the CFL number asks for it.
     #[serde(default = "d_substeps")]
     pub max_substeps: u32,
-    /// Relative tolerance of the pressure solve.
+    /// Relative tolerance of the pressure solve (default 1e-6; what it
+    /// was chosen on is at its default function, `d_ptol`).
     #[serde(default = "d_ptol")]
     pub pressure_tolerance: f64,
     /// Absolute tolerance of the pressure solve (RMS continuity, 1/s).
@@ -659,8 +660,17 @@ fn d_cell_size() -> [f64; 3] {
 fn d_substeps() -> u32 {
     8
 }
+/// 1e-6, a quarter fewer CG iterations than the 1e-8 of the scenes until
+/// 2026-12-17 (the full Wurster: 14.9 against 20.0 a gas step). Against
+/// 1e-8 it moved the fluidization curve's u_mf by 3e-8 and the coupled
+/// packed bed's pressure gradient by 4e-9 of their values (`granflow
+/// verify fluidization-curve packed-bed-coupled`, both ways), the face
+/// velocities after five Wurster gas steps by 1.5e-8 of the largest speed,
+/// and a 0.1 s window forked from the full Wurster at 5.5 s by less than
+/// the next window of the same run (the book's gas and paper-results
+/// chapters).
 fn d_ptol() -> f64 {
-    1e-8
+    1e-6
 }
 fn d_dtol() -> f64 {
     1e-9

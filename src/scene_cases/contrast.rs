@@ -64,11 +64,27 @@ fn data(file: &str) -> PathBuf {
         .join(file)
 }
 
+/// The keys in which the scene may differ from the one that wrote its
+/// checkpoint: the pressure solve's tolerances (the checkpoints were
+/// written at the relative 1e-8 that was the default until 2026-12-17;
+/// the window runs at the scene's). Any other difference is refused: the
+/// start-up state would not be the scene's.
+const MAY_DIFFER: [&str; 2] = ["gas.pressure_tolerance", "gas.divergence_tolerance"];
+
 /// Restore `ckpt` into the scene of `text` and run `window` seconds.
 pub fn window(text: &str, name: &str, ckpt: &str, window: f64) -> Result<Window, String> {
     let t = Instant::now();
     let scene = Scene::load(text, name).map_err(|e| e.to_string())?;
-    let mut sim = checkpoint::read(&data(ckpt), scene).map_err(|e| e.to_string())?;
+    let (mut sim, changed) =
+        checkpoint::read_fork(&data(ckpt), scene).map_err(|e| e.to_string())?;
+    if let Some(key) = changed
+        .iter()
+        .find(|k| !MAY_DIFFER.iter().any(|m| k.starts_with(&format!("{m}:"))))
+    {
+        return Err(format!(
+            "{ckpt}: written for another scene ({key}); make it again (tests/data/contrast/README.md)"
+        ));
+    }
     let start = sim.time;
     let interval = sim.scene.interval() as f64 * sim.scene.scene.dem_dt;
     if (start - sim.scene.scene.startup).abs() > 0.5 * interval {

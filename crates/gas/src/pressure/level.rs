@@ -71,6 +71,50 @@ impl<'a> RowView<'a> {
     }
 }
 
+/// The cells per axis and the periodic axes of a level: its neighbours'
+/// indices, apart from the link arrays (so that a pass may read them while
+/// it writes the level's other arrays).
+#[derive(Debug, Clone, Copy)]
+struct LinkGeometry {
+    n: [usize; 3],
+    periodic: [bool; 3],
+}
+
+impl LinkGeometry {
+    fn stride(&self, a: usize) -> usize {
+        match a {
+            0 => 1,
+            1 => self.n[0],
+            _ => self.n[0] * self.n[1],
+        }
+    }
+
+    /// The + neighbour along `a` of cell `c` at coordinate `x` on that
+    /// axis, with the wrap of a periodic axis.
+    #[inline]
+    fn up_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
+        if x + 1 < self.n[a] {
+            Some(c + self.stride(a))
+        } else if self.periodic[a] && self.n[a] > 1 {
+            Some(c - x * self.stride(a))
+        } else {
+            None
+        }
+    }
+
+    /// The - neighbour along `a`.
+    #[inline]
+    fn down_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
+        if x > 0 {
+            Some(c - self.stride(a))
+        } else if self.periodic[a] && self.n[a] > 1 {
+            Some(c + (self.n[a] - 1) * self.stride(a))
+        } else {
+            None
+        }
+    }
+}
+
 /// One level of the operator.
 #[derive(Debug, Clone)]
 pub struct Level {
@@ -114,11 +158,7 @@ impl Level {
     }
 
     fn stride(&self, a: usize) -> usize {
-        match a {
-            0 => 1,
-            1 => self.n[0],
-            _ => self.n[0] * self.n[1],
-        }
+        self.geometry().stride(a)
     }
 
     #[inline]
@@ -126,38 +166,24 @@ impl Level {
         (c / self.stride(a)) % self.n[a]
     }
 
-    #[inline]
-    fn coords(&self, c: usize) -> [usize; 3] {
-        [
-            c % self.n[0],
-            (c / self.n[0]) % self.n[1],
-            c / (self.n[0] * self.n[1]),
-        ]
+    fn geometry(&self) -> LinkGeometry {
+        LinkGeometry {
+            n: self.n,
+            periodic: self.periodic,
+        }
     }
 
     /// The + neighbour along `a` of cell `c` at coordinate `x` on that axis,
     /// with the wrap of a periodic axis.
     #[inline]
     fn up_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
-        if x + 1 < self.n[a] {
-            Some(c + self.stride(a))
-        } else if self.periodic[a] && self.n[a] > 1 {
-            Some(c - x * self.stride(a))
-        } else {
-            None
-        }
+        self.geometry().up_at(c, a, x)
     }
 
     /// The - neighbour along `a`.
     #[inline]
     fn down_at(&self, c: usize, a: usize, x: usize) -> Option<usize> {
-        if x > 0 {
-            Some(c - self.stride(a))
-        } else if self.periodic[a] && self.n[a] > 1 {
-            Some(c + (self.n[a] - 1) * self.stride(a))
-        } else {
-            None
-        }
+        self.geometry().down_at(c, a, x)
     }
 
     #[inline]
@@ -170,27 +196,43 @@ impl Level {
         self.down_at(c, a, self.coord(c, a))
     }
 
-    /// Diagonals from the links; call after setting them.
+    /// Diagonals from the links; call after setting them. In place and in
+    /// parallel over the z-planes (each cell's sum in the same order as
+    /// one cell at a time: `g_bc`, then per axis the + and - links).
     pub fn finish(&mut self) {
-        let len = self.len();
-        let mut diag = vec![0.0; len];
-        for (c, d) in diag.iter_mut().enumerate() {
-            if !self.active[c] {
-                *d = 1.0;
-                continue;
-            }
-            let mut s = self.g_bc[c];
-            for a in 0..3 {
-                s += self.g[a][c];
-                if let Some(m) = self.down(c, a) {
-                    s += self.g[a][m];
+        let plane = self.plane();
+        let n = self.n;
+        let (g, g_bc, active) = (&self.g, &self.g_bc, &self.active);
+        let geometry = LinkGeometry {
+            n,
+            periodic: self.periodic,
+        };
+        self.diag
+            .par_chunks_mut(plane)
+            .zip(self.inv_diag.par_chunks_mut(plane))
+            .with_min_len(planes_per_job(plane))
+            .enumerate()
+            .for_each(|(k, (ds, is))| {
+                for (o, (d, inv)) in ds.iter_mut().zip(is.iter_mut()).enumerate() {
+                    let c = k * plane + o;
+                    let x = [o % n[0], o / n[0], k];
+                    *d = if active[c] {
+                        let mut s = g_bc[c];
+                        for a in 0..3 {
+                            s += g[a][c];
+                            if let Some(m) = geometry.down_at(c, a, x[a]) {
+                                s += g[a][m];
+                            }
+                        }
+                        // An open cell with no links (an enclosed pocket)
+                        // is decoupled.
+                        if s > 0.0 { s } else { 1.0 }
+                    } else {
+                        1.0
+                    };
+                    *inv = 1.0 / *d;
                 }
-            }
-            // An open cell with no links (an enclosed pocket) is decoupled.
-            *d = if s > 0.0 { s } else { 1.0 };
-        }
-        self.inv_diag = diag.iter().map(|d| 1.0 / d).collect();
-        self.diag = diag;
+            });
     }
 
     /// Whether x-row `j` of z-plane `k` has neighbour rows on all four
@@ -369,43 +411,83 @@ impl Level {
             });
     }
 
+    /// The cells per axis of the next coarser level, or `None` if no axis
+    /// can be coarsened.
+    pub(super) fn coarse_size(&self) -> Option<[usize; 3]> {
+        let cn = self.n.map(|m| m.div_ceil(2));
+        (cn != self.n).then_some(cn)
+    }
+
     /// The next coarser level, or `None` if no axis can be coarsened.
     pub(super) fn coarsen(&self) -> Option<Level> {
-        let cn = self.n.map(|m| m.div_ceil(2));
-        if cn == self.n {
-            return None;
-        }
-        let mut lv = Level::new(cn, self.periodic);
-        lv.active.iter_mut().for_each(|a| *a = false);
-        let cs = [1, cn[0], cn[0] * cn[1]];
-        let coarse = |c: usize| -> usize {
-            let x = self.coords(c);
-            x[0] / 2 * cs[0] + x[1] / 2 * cs[1] + x[2] / 2 * cs[2]
-        };
-        for c in 0..self.len() {
-            let cc = coarse(c);
-            lv.active[cc] |= self.active[c];
-            lv.g_bc[cc] += 0.5 * self.g_bc[c];
-            for a in 0..3 {
-                let g = self.g[a][c];
-                if g == 0.0 {
-                    continue;
-                }
-                // A fine link that crosses a coarse face (not inside one
-                // coarse cell).
-                if let Some(u) = self.up(c, a).filter(|&u| coarse(u) != cc) {
-                    let _ = u;
-                    let f = if self.n[a] > 1 && cn[a] < self.n[a] {
-                        0.5
-                    } else {
-                        1.0
-                    };
-                    lv.g[a][cc] += f * g;
-                }
-            }
-        }
-        lv.finish();
+        let mut lv = Level::new(self.coarse_size()?, self.periodic);
+        self.coarsen_into(&mut lv);
         Some(lv)
+    }
+
+    /// This level's coarsening into `lv` (of [`Level::coarse_size`]'s
+    /// size), overwritten in place, in parallel over the coarse z-planes:
+    /// a coarse cell is open where one of its fine cells is; its link
+    /// along an axis sums the fine links that cross its + face, halved
+    /// where the axis is coarsened (the path doubles), and its boundary
+    /// conductance half the sum of its fine cells'. Each coarse sum takes
+    /// its fine cells in ascending order, the order of one pass over the
+    /// fine cells.
+    pub(super) fn coarsen_into(&self, lv: &mut Level) {
+        let cn = lv.n;
+        debug_assert_eq!(Some(cn), self.coarse_size());
+        let n = self.n;
+        let plane = self.plane();
+        let cplane = lv.plane();
+        let half = [0, 1, 2].map(|a| if n[a] > 1 && cn[a] < n[a] { 0.5 } else { 1.0 });
+        let geometry = LinkGeometry {
+            n,
+            periodic: self.periodic,
+        };
+        let [g0, g1, g2] = &mut lv.g;
+        g0.par_chunks_mut(cplane)
+            .zip(g1.par_chunks_mut(cplane))
+            .zip(g2.par_chunks_mut(cplane))
+            .zip(lv.g_bc.par_chunks_mut(cplane))
+            .zip(lv.active.par_chunks_mut(cplane))
+            .with_min_len(planes_per_job(8 * cplane))
+            .enumerate()
+            .for_each(|(kc, ((((c0, c1), c2), cbc), cact))| {
+                let cg: [&mut [f64]; 3] = [c0, c1, c2];
+                let [c0, c1, c2] = cg;
+                for o in 0..cplane {
+                    let (ic, jc) = (o % cn[0], o / cn[0]);
+                    let (mut links, mut bc, mut open) = ([0.0; 3], 0.0, false);
+                    for k in 2 * kc..(2 * kc + 2).min(n[2]) {
+                        for j in 2 * jc..(2 * jc + 2).min(n[1]) {
+                            for i in 2 * ic..(2 * ic + 2).min(n[0]) {
+                                let x = [i, j, k];
+                                let c = k * plane + j * n[0] + i;
+                                open |= self.active[c];
+                                bc += 0.5 * self.g_bc[c];
+                                for a in 0..3 {
+                                    let g = self.g[a][c];
+                                    if g == 0.0 || geometry.up_at(c, a, x[a]).is_none() {
+                                        continue;
+                                    }
+                                    // The + neighbour's coordinate on this
+                                    // axis (0 where a periodic axis wraps).
+                                    let xu = if x[a] + 1 < n[a] { x[a] + 1 } else { 0 };
+                                    if xu / 2 != x[a] / 2 {
+                                        links[a] += half[a] * g;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    c0[o] = links[0];
+                    c1[o] = links[1];
+                    c2[o] = links[2];
+                    cbc[o] = bc;
+                    cact[o] = open;
+                }
+            });
+        lv.finish();
     }
 
     /// The residual `b - A x` summed into the cells of `coarse` (each
@@ -449,5 +531,127 @@ impl Level {
                     }
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Level;
+    use proptest::prelude::*;
+
+    /// A level of `n` cells with random links (zero where a non-periodic
+    /// axis has no + neighbour, the operator's convention), boundary
+    /// conductances and blocked cells, from `seed`.
+    fn random_level(n: [usize; 3], periodic: [bool; 3], seed: u64) -> Level {
+        let mut state = seed | 1;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut lv = Level::new(n, periodic);
+        let len = lv.len();
+        for c in 0..len {
+            let x = [c % n[0], (c / n[0]) % n[1], c / (n[0] * n[1])];
+            for a in 0..3 {
+                let has_up = x[a] + 1 < n[a] || (periodic[a] && n[a] > 1);
+                lv.g[a][c] = if has_up { 0.1 + next() } else { 0.0 };
+            }
+            lv.g_bc[c] = if next() < 0.2 { next() } else { 0.0 };
+            lv.active[c] = next() > 0.15;
+        }
+        lv.finish();
+        lv
+    }
+
+    /// The neighbours of cell `c` with their link conductances, by the
+    /// definition (each link stored at its lower cell, periodic wraps).
+    fn links(lv: &Level, c: usize) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
+        for a in 0..3 {
+            if let Some(u) = lv.up(c, a) {
+                out.push((u, lv.g[a][c]));
+            }
+            if let Some(m) = lv.down(c, a) {
+                out.push((m, lv.g[a][m]));
+            }
+        }
+        out
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// The row passes (the interior rows' views and the general path of
+        /// the cells on the box's faces) give the operator and the smoother
+        /// of the definition, on every size from one cell per axis up,
+        /// periodic or not, with blocked cells: the same sums in another
+        /// grouping, so to a few ulps (1e-13 of the sum of the magnitudes).
+        #[test]
+        fn rows_are_the_definition(
+            n0 in 1usize..7, n1 in 1usize..7, n2 in 1usize..7,
+            periodic in proptest::array::uniform3(any::<bool>()),
+            seed in any::<u64>(),
+            colour in 0usize..2,
+        ) {
+            let n = [n0, n1, n2];
+            let lv = random_level(n, periodic, seed);
+            let len = lv.len();
+            let other = random_level(n, [false; 3], seed ^ 0x5555);
+            let p: Vec<f64> = other.g_bc.iter().zip(&other.g[0]).map(|(a, b)| a - b).collect();
+            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let mut y = vec![0.0; len];
+            lv.apply(&p, &mut y);
+            for c in 0..len {
+                let (want, scale) = if lv.active[c] {
+                    links(&lv, c).iter().fold(
+                        (lv.g_bc[c] * p[c], (lv.g_bc[c] * p[c]).abs()),
+                        |(s, m), &(u, g)| (s + g * (p[c] - p[u]), m + (g * (p[c] - p[u])).abs()),
+                    )
+                } else {
+                    (p[c], p[c].abs())
+                };
+                prop_assert!((y[c] - want).abs() <= 1e-13 * scale.max(1e-300), "A p at {}: {} against {}", c, y[c], want);
+            }
+            let mut swept = p.clone();
+            let mut tmp = vec![0.0; len];
+            lv.colour_sweep(&mut swept, &b, &mut tmp, colour);
+            for c in 0..len {
+                let x = [c % n[0], (c / n[0]) % n[1], c / (n[0] * n[1])];
+                let (want, scale) = if (x[0] + x[1] + x[2]) % 2 != colour || !lv.active[c] {
+                    (p[c], 0.0)
+                } else {
+                    let (s, m) = links(&lv, c).iter().fold((b[c], b[c].abs()), |(s, m), &(u, g)| {
+                        (s + g * p[u], m + (g * p[u]).abs())
+                    });
+                    (s / lv.diag[c], m / lv.diag[c])
+                };
+                prop_assert!((swept[c] - want).abs() <= 1e-13 * scale, "sweep at {}: {} against {}", c, swept[c], want);
+            }
+        }
+
+        /// A level coarsened in place into one that held another level's
+        /// coarsening is the level coarsened afresh, bit for bit (every
+        /// coarse value is overwritten, none accumulates).
+        #[test]
+        fn coarsening_in_place_is_afresh(
+            n0 in 2usize..9, n1 in 1usize..9, n2 in 2usize..9,
+            periodic in proptest::array::uniform3(any::<bool>()),
+            seed in any::<u64>(),
+        ) {
+            let n = [n0, n1, n2];
+            let fine = random_level(n, periodic, seed);
+            let mut reused = random_level(n, periodic, !seed).coarsen().expect("coarser");
+            fine.coarsen_into(&mut reused);
+            let fresh = fine.coarsen().expect("coarser");
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            for a in 0..3 {
+                prop_assert_eq!(bits(&reused.g[a]), bits(&fresh.g[a]));
+            }
+            prop_assert_eq!(bits(&reused.g_bc), bits(&fresh.g_bc));
+            prop_assert_eq!(bits(&reused.diag), bits(&fresh.diag));
+            prop_assert_eq!(&reused.active, &fresh.active);
+        }
     }
 }

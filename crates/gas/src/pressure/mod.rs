@@ -150,22 +150,41 @@ impl PressureSolver {
     }
 
     /// Recompute the diagonal and the coarse levels from the finest level.
+    /// Levels and work arrays of the sizes already held are overwritten in
+    /// place (a gas step's rebuild allocates nothing).
     pub fn rebuild_hierarchy(&mut self) {
-        self.levels.truncate(1);
         self.levels[0].finish();
-        while self.levels.last().expect("a level").len() > self.direct_cells.max(1) {
-            match self.levels.last().expect("a level").coarsen() {
-                Some(c) => self.levels.push(c),
-                None => break,
+        let mut depth = 1;
+        while self.levels[depth - 1].len() > self.direct_cells.max(1) {
+            let Some(size) = self.levels[depth - 1].coarse_size() else {
+                break;
+            };
+            if self.levels.get(depth).is_some_and(|l| l.n == size) {
+                let (fine, coarse) = self.levels.split_at_mut(depth);
+                fine[depth - 1].coarsen_into(&mut coarse[0]);
+            } else {
+                self.levels.truncate(depth);
+                let next = self.levels[depth - 1].coarsen().expect("a coarser size");
+                self.levels.push(next);
             }
+            depth += 1;
         }
+        self.levels.truncate(depth);
         let previous = self.coarse.take();
         self.coarse = CoarseFactor::new(self.levels.last().expect("a level"), previous);
-        self.work = self
-            .levels
-            .iter()
-            .map(|l| [vec![0.0; l.len()], vec![0.0; l.len()], vec![0.0; l.len()]])
-            .collect();
+        let sizes_held = self.work.len() == self.levels.len()
+            && self
+                .work
+                .iter()
+                .zip(&self.levels)
+                .all(|(w, l)| w[0].len() == l.len());
+        if !sizes_held {
+            self.work = self
+                .levels
+                .iter()
+                .map(|l| [vec![0.0; l.len()], vec![0.0; l.len()], vec![0.0; l.len()]])
+                .collect();
+        }
         let n = self.levels[0].len();
         for v in [&mut self.r, &mut self.z, &mut self.d, &mut self.q] {
             v.clear();

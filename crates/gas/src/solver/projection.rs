@@ -13,60 +13,70 @@ use crate::pressure::SolveReport;
 
 impl Gas {
     /// Stage 3: the pressure equation's coefficients and right-hand side,
-    /// and the multigrid hierarchy.
+    /// and the multigrid hierarchy. In parallel over the mesh's z-planes
+    /// (the compact cells are the level's, in the same order): each cell's
+    /// links, boundary conductance and right-hand side from its own faces,
+    /// summed in the same order whatever the thread count.
     pub(super) fn assemble_pressure(&mut self, eps: &[f64], eps_next: &[f64]) {
         let (dt, s) = (self.cfg.dt, self.mesh.stride());
         let hm = self.mesh.h();
-        let cells = &self.compact;
         let n = self.mesh.n();
-        {
-            let lv = self.solver.fine_mut();
-            for a in 0..3 {
-                lv.g[a].iter_mut().for_each(|v| *v = 0.0);
-            }
-            lv.g_bc.iter_mut().for_each(|v| *v = 0.0);
-        }
-        let mut g_bc_p = vec![0.0; cells.len()]; // G_bc p_out per cell
-        for (k, &c) in cells.iter().enumerate() {
-            let x = self.mesh.coords(c);
-            let mut b = 0.0;
-            for a in 0..3 {
-                let sa = s[a];
-                let (flo, fhi) = (c, c + sa);
-                let efl = 0.5 * (eps_next[flo] + eps_next[flo - sa]);
-                let efh = 0.5 * (eps_next[fhi] + eps_next[c]);
-                b += (efh * self.ustar[a][fhi] - efl * self.ustar[a][flo]) / hm[a];
-                // Link to the + neighbour (the low face of the next cell).
-                let last = x[a] as usize == n[a] - 1;
-                let lv = self.solver.fine_mut();
-                if !last {
-                    lv.g[a][k] = efh * self.af[a][fhi] / (hm[a] * hm[a]);
-                } else {
-                    match &self.bc[2 * a + 1] {
-                        Boundary::Periodic => {
-                            // The periodic face is stored at i = 0.
-                            let f0 = c - (n[a] - 1) * sa;
-                            let e0 = 0.5 * (eps_next[f0] + eps_next[c]);
-                            lv.g[a][k] = e0 * self.af[a][f0] / (hm[a] * hm[a]);
+        let plane = n[0] * n[1];
+        let (cells, mesh, bc) = (&self.compact, &self.mesh, &self.bc);
+        let (ustar, af, volume_source, p) = (&self.ustar, &self.af, &self.volume_source, &self.p);
+        let lv = self.solver.fine_mut();
+        let [g0, g1, g2] = &mut lv.g;
+        g0.par_chunks_mut(plane)
+            .zip(g1.par_chunks_mut(plane))
+            .zip(g2.par_chunks_mut(plane))
+            .zip(lv.g_bc.par_chunks_mut(plane))
+            .zip(self.rhs.par_chunks_mut(plane))
+            .zip(self.pc.par_chunks_mut(plane))
+            .enumerate()
+            .for_each(|(kp, (((((l0, l1), l2), lbc), rhs), pc))| {
+                let links: [&mut [f64]; 3] = [l0, l1, l2];
+                for o in 0..lbc.len() {
+                    let c = cells[kp * plane + o];
+                    let x = mesh.coords(c);
+                    let (mut b, mut g_bc, mut g_bc_p) = (0.0, 0.0, 0.0); // G_bc p_out
+                    for a in 0..3 {
+                        let sa = s[a];
+                        let (flo, fhi) = (c, c + sa);
+                        let efl = 0.5 * (eps_next[flo] + eps_next[flo - sa]);
+                        let efh = 0.5 * (eps_next[fhi] + eps_next[c]);
+                        b += (efh * ustar[a][fhi] - efl * ustar[a][flo]) / hm[a];
+                        // Link to the + neighbour (the low face of the next cell).
+                        let last = x[a] as usize == n[a] - 1;
+                        links[a][o] = 0.0;
+                        if !last {
+                            links[a][o] = efh * af[a][fhi] / (hm[a] * hm[a]);
+                        } else {
+                            match &bc[2 * a + 1] {
+                                Boundary::Periodic => {
+                                    // The periodic face is stored at i = 0.
+                                    let f0 = c - (n[a] - 1) * sa;
+                                    let e0 = 0.5 * (eps_next[f0] + eps_next[c]);
+                                    links[a][o] = e0 * af[a][f0] / (hm[a] * hm[a]);
+                                }
+                                Boundary::Outlet { pressure } => {
+                                    let gb = 2.0 * efh * af[a][fhi] / (hm[a] * hm[a]);
+                                    g_bc += gb;
+                                    g_bc_p += gb * pressure;
+                                }
+                                _ => {}
+                            }
                         }
-                        Boundary::Outlet { pressure } => {
-                            let gb = 2.0 * efh * self.af[a][fhi] / (hm[a] * hm[a]);
-                            lv.g_bc[k] += gb;
-                            g_bc_p[k] += gb * pressure;
+                        if let (0, Boundary::Outlet { pressure }) = (x[a], &bc[2 * a]) {
+                            let gb = 2.0 * efl * af[a][flo] / (hm[a] * hm[a]);
+                            g_bc += gb;
+                            g_bc_p += gb * pressure;
                         }
-                        _ => {}
                     }
+                    lbc[o] = g_bc;
+                    rhs[o] = volume_source[c] - (eps_next[c] - eps[c]) / dt - b + g_bc_p;
+                    pc[o] = p[c];
                 }
-                if let (0, Boundary::Outlet { pressure }) = (x[a], &self.bc[2 * a]) {
-                    let gb = 2.0 * efl * self.af[a][flo] / (hm[a] * hm[a]);
-                    let lv = self.solver.fine_mut();
-                    lv.g_bc[k] += gb;
-                    g_bc_p[k] += gb * pressure;
-                }
-            }
-            self.rhs[k] = self.volume_source[c] - (eps_next[c] - eps[c]) / dt - b + g_bc_p[k];
-            self.pc[k] = self.p[c];
-        }
+            });
         self.solver.rebuild_hierarchy();
     }
 
