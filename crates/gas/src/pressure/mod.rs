@@ -62,6 +62,29 @@ fn dot(a: &[f64], b: &[f64], plane: usize, parts: &mut Vec<f64>) -> f64 {
     parts.iter().sum()
 }
 
+/// `x += alpha d` and `r -= alpha q` in one pass, and the new `r . r`,
+/// summed as [`dot`] sums (per z-plane in cell order, then the planes in
+/// order): the same bits as the three passes.
+fn step_and_norm(
+    alpha: f64,
+    [x, r]: [&mut [f64]; 2],
+    [d, q]: [&[f64]; 2],
+    plane: usize,
+    parts: &mut Vec<f64>,
+) -> f64 {
+    x.par_chunks_mut(plane)
+        .zip(r.par_chunks_mut(plane))
+        .zip(d.par_chunks(plane).zip(q.par_chunks(plane)))
+        .with_min_len(planes_per_job(plane))
+        .map(|((xs, rs), (ds, qs))| {
+            xs.iter_mut().zip(ds).for_each(|(x, d)| *x += alpha * d);
+            rs.iter_mut().zip(qs).for_each(|(r, q)| *r -= alpha * q);
+            rs.iter().map(|r| r * r).sum::<f64>()
+        })
+        .collect_into_vec(parts);
+    parts.iter().sum()
+}
+
 /// Remove the mean over the active cells.
 fn remove_mean(v: &mut [f64], active: &[bool]) {
     let (s, n) = v
@@ -259,9 +282,14 @@ impl PressureSolver {
                     .for_each(|((z, r), d)| *z = r / d);
             }
             Preconditioner::Multigrid => {
-                self.work[0][1].copy_from_slice(&self.r);
+                // The residual is the finest level's right-hand side and
+                // its correction becomes z: the arrays swap, none is
+                // copied (the V-cycle reads its right-hand side only and
+                // starts from zero).
+                std::mem::swap(&mut self.work[0][1], &mut self.r);
                 self.vcycle(0);
-                self.z.copy_from_slice(&self.work[0][0]);
+                std::mem::swap(&mut self.work[0][1], &mut self.r);
+                std::mem::swap(&mut self.work[0][0], &mut self.z);
             }
         }
     }
@@ -312,16 +340,14 @@ impl PressureSolver {
                     break;
                 }
                 let alpha = rz / dq;
-                x.par_iter_mut()
-                    .zip(self.d.par_iter())
-                    .with_min_len(CELLS_PER_JOB)
-                    .for_each(|(x, d)| *x += alpha * d);
-                self.r
-                    .par_iter_mut()
-                    .zip(self.q.par_iter())
-                    .with_min_len(CELLS_PER_JOB)
-                    .for_each(|(r, q)| *r -= alpha * q);
-                rnorm = dot(&self.r, &self.r, plane, &mut self.parts).sqrt();
+                rnorm = step_and_norm(
+                    alpha,
+                    [x, &mut self.r],
+                    [&self.d, &self.q],
+                    plane,
+                    &mut self.parts,
+                )
+                .sqrt();
                 if rnorm <= target {
                     break;
                 }
