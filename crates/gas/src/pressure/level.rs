@@ -453,8 +453,6 @@ impl Level {
             .with_min_len(planes_per_job(8 * cplane))
             .enumerate()
             .for_each(|(kc, ((((c0, c1), c2), cbc), cact))| {
-                let cg: [&mut [f64]; 3] = [c0, c1, c2];
-                let [c0, c1, c2] = cg;
                 for o in 0..cplane {
                     let (ic, jc) = (o % cn[0], o / cn[0]);
                     let (mut links, mut bc, mut open) = ([0.0; 3], 0.0, false);
