@@ -192,12 +192,13 @@ pub struct Gas {
     timing: GasTiming,
 }
 
-#[inline]
-fn van_leer(r: f64) -> f64 {
-    (r + r.abs()) / (1.0 + r.abs())
-}
-
-/// TVD face value between `m1` and `p1` for a flux of sign `flux`.
+/// TVD face value between `m1` and `p1` for a flux of sign `flux`, with
+/// van Leer's limiter `psi(r) = (r + |r|) / (1 + |r|)` on the slope ratio
+/// `r = (up - far) / (down - up)`: `up + psi(r) (down - up) / 2`. With
+/// `e = up - far` and `d = down - up` that is `up + e d / (e + d)` where
+/// `e d > 0` (the harmonic mean of the two slopes, halved) and `up`
+/// elsewhere, one division in place of two (the property test
+/// `tvd_is_van_leer` holds it to the limiter's form to round-off).
 #[inline]
 fn tvd(m2: f64, m1: f64, p1: f64, p2: f64, flux: f64) -> f64 {
     let (far, up, down) = if flux >= 0.0 {
@@ -205,12 +206,9 @@ fn tvd(m2: f64, m1: f64, p1: f64, p2: f64, flux: f64) -> f64 {
     } else {
         (p2, p1, m1)
     };
-    let d = down - up;
-    if d == 0.0 {
-        return up;
-    }
-    let r = (up - far) / d;
-    up + 0.5 * van_leer(r) * d
+    let (e, d) = (up - far, down - up);
+    let ed = e * d;
+    if ed > 0.0 { up + ed / (e + d) } else { up }
 }
 
 impl Gas {
@@ -658,5 +656,43 @@ impl Gas {
     /// The array indices of the interior cells, in k, j, i order.
     pub fn cells(&self) -> &[usize] {
         &self.compact
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tvd;
+    use proptest::prelude::*;
+
+    /// The face value by the limiter's own form.
+    fn by_limiter(m2: f64, m1: f64, p1: f64, p2: f64, flux: f64) -> f64 {
+        let (far, up, down) = if flux >= 0.0 {
+            (m2, m1, p1)
+        } else {
+            (p2, p1, m1)
+        };
+        let d = down - up;
+        if d == 0.0 {
+            return up;
+        }
+        let r = (up - far) / d;
+        up + 0.5 * (r + r.abs()) / (1.0 + r.abs()) * d
+    }
+
+    proptest! {
+        /// The one-division form is van Leer's limiter: equal to a few
+        /// ulps of the values' scale (1e-15 of the largest magnitude, the
+        /// forms round differently), for values of any sign and spread,
+        /// equal ones included.
+        #[test]
+        fn tvd_is_van_leer(
+            v in proptest::array::uniform4(prop_oneof![-10.0f64..10.0, Just(0.0), Just(1.0)]),
+            flux in -1.0f64..1.0,
+        ) {
+            let [m2, m1, p1, p2] = v;
+            let scale = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let (a, b) = (tvd(m2, m1, p1, p2, flux), by_limiter(m2, m1, p1, p2, flux));
+            prop_assert!((a - b).abs() <= 1e-15 * scale.max(1e-300) * 4.0, "{} against {}", a, b);
+        }
     }
 }

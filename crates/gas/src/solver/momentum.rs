@@ -16,6 +16,10 @@ impl Gas {
     pub(super) fn predict_momentum(&mut self, eps: &[f64], eps_next: &[f64]) {
         let (dt, rho, mu) = (self.cfg.dt, self.cfg.density, self.cfg.viscosity);
         let (h, s) = (self.mesh.h(), self.mesh.stride());
+        // The divisions by the spacings as products (one division each,
+        // here, in place of one per face and direction).
+        let inv_h = h.map(|h| 1.0 / h);
+        let inv_h2 = h.map(|h| 1.0 / (h * h));
         // Predictor per axis.
         let model = self.cfg.model;
         let g = self.cfg.gravity;
@@ -71,7 +75,7 @@ impl Gas {
                             };
                             let uhi = tvd(u[f - sb], u[f], u[f + sb], u[f + 2 * sb], fhi);
                             let ulo = tvd(u[f - 2 * sb], u[f - sb], u[f], u[f + sb], flo);
-                            conv += (fhi * uhi - flo * ulo) / h[b];
+                            conv += (fhi * uhi - flo * ulo) * inv_h[b];
                             let (ehi, elo) = if b == a {
                                 (e0[f], e0[cl])
                             } else {
@@ -80,8 +84,8 @@ impl Gas {
                                     0.25 * (e0[f] + e0[cl] + e0[f - sb] + e0[cl - sb]),
                                 )
                             };
-                            diff += (ehi * (u[f + sb] - u[f]) - elo * (u[f] - u[f - sb]))
-                                / (h[b] * h[b]);
+                            diff +=
+                                (ehi * (u[f + sb] - u[f]) - elo * (u[f] - u[f - sb])) * inv_h2[b];
                         }
                         let sf = share(unknown[f + sa]) * src[f] + share(unknown[cl]) * src[cl];
                         impulse += sf * vol_dt;
@@ -92,13 +96,13 @@ impl Gas {
                             + 0.5 * rho * (q[f] * jet[f][a] + q[cl] * jet[cl][a]);
                         let kf = 0.5 * (drag[f] + drag[cl]);
                         let hh = rho * ef0 * u[f] + dt * (-rho * conv + mu * diff + body);
-                        let aa = rho * ef1 + dt * kf;
-                        us[o] = hh / aa;
+                        let inv_aa = 1.0 / (rho * ef1 + dt * kf);
+                        us[o] = hh * inv_aa;
                         let e = match model {
                             ModelForm::A => ef1,
                             ModelForm::B => 1.0,
                         };
-                        af[o] = dt * e / aa;
+                        af[o] = dt * e * inv_aa;
                     }
                     impulse
                 })
