@@ -91,12 +91,11 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
             other.add_nozzle_momentum(gas);
         }
     };
-    // With a swap, the gas adjusts once; every variant starts from that
-    // state (a restart is bit-identical).
     // Restored as a fork, so that a checkpoint written at other solver
     // tolerances (or another DEM step, drag law or spray zone, the keys a
     // fork may change) is timed at the scene's; the keys that differ are
-    // printed once.
+    // printed once. With a swap, the gas adjusts once; every variant
+    // starts from that state (a restart is bit-identical).
     let bytes = if momentum.is_some() {
         let (mut sim, _) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
         swap(&mut sim);
