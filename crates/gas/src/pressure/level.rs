@@ -202,11 +202,8 @@ impl Level {
     pub fn finish(&mut self) {
         let plane = self.plane();
         let n = self.n;
+        let geometry = self.geometry();
         let (g, g_bc, active) = (&self.g, &self.g_bc, &self.active);
-        let geometry = LinkGeometry {
-            n,
-            periodic: self.periodic,
-        };
         self.diag
             .par_chunks_mut(plane)
             .zip(self.inv_diag.par_chunks_mut(plane))
@@ -440,10 +437,7 @@ impl Level {
         let plane = self.plane();
         let cplane = lv.plane();
         let half = [0, 1, 2].map(|a| if n[a] > 1 && cn[a] < n[a] { 0.5 } else { 1.0 });
-        let geometry = LinkGeometry {
-            n,
-            periodic: self.periodic,
-        };
+        let geometry = self.geometry();
         let [g0, g1, g2] = &mut lv.g;
         g0.par_chunks_mut(cplane)
             .zip(g1.par_chunks_mut(cplane))

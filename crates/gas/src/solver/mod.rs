@@ -681,9 +681,9 @@ mod tests {
 
     proptest! {
         /// The one-division form is van Leer's limiter: equal to a few
-        /// ulps of the values' scale (1e-15 of the largest magnitude, the
-        /// forms round differently), for values of any sign and spread,
-        /// equal ones included.
+        /// ulps of the values' scale (4e-15 of the largest magnitude: the
+        /// two forms round differently, each by a few operations), for
+        /// values of any sign and spread, equal ones included.
         #[test]
         fn tvd_is_van_leer(
             v in proptest::array::uniform4(prop_oneof![-10.0f64..10.0, Just(0.0), Just(1.0)]),
@@ -692,7 +692,7 @@ mod tests {
             let [m2, m1, p1, p2] = v;
             let scale = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let (a, b) = (tvd(m2, m1, p1, p2, flux), by_limiter(m2, m1, p1, p2, flux));
-            prop_assert!((a - b).abs() <= 1e-15 * scale.max(1e-300) * 4.0, "{} against {}", a, b);
+            prop_assert!((a - b).abs() <= 4e-15 * scale.max(1e-300), "{} against {}", a, b);
         }
     }
 }
