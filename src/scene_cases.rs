@@ -240,16 +240,18 @@ fn flow_balance(_: &Options) -> Vec<Quantity> {
         }
         worst = worst.max(sim.last.gas.relative_residual().abs());
     }
-    // Continuity is solved to the pressure tolerance (1e-8 relative, 1e-9
-    // 1/s RMS): the global balance closes to about 1e-8 of the inflow, not
-    // to round-off; 1e-6 leaves room for the ramp's first steps.
+    // Continuity is solved to the pressure tolerance (relative, the scene's
+    // default 1e-6): the global balance closes to below it, not to
+    // round-off (3.9e-7 of the inflow measured at 1e-6, 1.9e-9 at 1e-8), so
+    // the solve's own tolerance is the bound.
+    let tolerance = sim.scene.gas.pressure_tolerance;
     out.push(
         Quantity::absolute(
             CASE,
             "tiny Wurster: (in - out - accumulation) / in, worst of 20 gas steps",
             0.0,
             worst,
-            1e-6,
+            tolerance,
             t.elapsed().as_secs_f64(),
         )
         .param("gas_steps", 20),
