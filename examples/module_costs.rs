@@ -23,6 +23,7 @@ fn time(
 ) -> Result<f64, Box<dyn std::error::Error>> {
     sim.timers = Default::default();
     let gas_before = sim.gas().map(|g| g.timing());
+    let dem_before = sim.dem().timing();
     let t = Instant::now();
     for _ in 0..intervals {
         sim.step()?;
@@ -39,6 +40,21 @@ fn time(
     println!(
         "{label:<28} {ms:>9.2} ms per interval  ({})",
         split.join(", ")
+    );
+    // The DEM stage by its engine's passes.
+    let a = dem_before;
+    let b = sim.dem().timing();
+    println!(
+        "{:<28} dem engine: integrate {:.2}, lists {:.2}, pairs {:.2}, walls {:.2}, sum {:.2}; {} pairs, {} touching, {} list builds",
+        "",
+        per(b.integrate - a.integrate),
+        per(b.lists - a.lists),
+        per(b.pairs - a.pairs),
+        per(b.walls - a.walls),
+        per(b.sum - a.sum),
+        sim.dem().stats().pairs,
+        sim.dem().stats().contacts,
+        sim.dem().stats().rebuilds,
     );
     // The gas stage by its own timers (what the stage's time is spent on).
     if let (Some(a), Some(b)) = (gas_before, sim.gas().map(|g| g.timing())) {

@@ -34,6 +34,7 @@ use granflow_spray::{
     SprayZone,
 };
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 use crate::apparatus::{self, Apparatus};
 use crate::error::SceneError;
@@ -236,6 +237,9 @@ pub struct Simulation {
     pub last: IntervalState,
     pos_by_id: Vec<Vector3<f64>>,
     radius_by_id: Vec<f64>,
+    /// Each particle id's slot in the engine's order at the last gather
+    /// (`u32::MAX`: none).
+    slot_by_id: Vec<u32>,
 }
 
 /// The DEM configuration of a scene.
@@ -398,6 +402,7 @@ impl Simulation {
             last: IntervalState::default(),
             pos_by_id: vec![Vector3::zeros(); n],
             radius_by_id: vec![0.0; n],
+            slot_by_id: Vec::new(),
         })
     }
 
@@ -653,9 +658,39 @@ impl Simulation {
     }
 
     /// Positions and radii in particle-id order (the trackers' order).
+    ///
+    /// The engine re-orders its particles only at a memory re-sort (one
+    /// list build in 20) or a removal, so the slots of the last gather
+    /// usually still hold: each is checked by its id while the gather
+    /// reads it, in parallel, and only where one does not hold (or the
+    /// count changed) are they made again, in one serial pass over the
+    /// engine's order. Both give the same arrays.
     fn gather_by_id(&mut self) -> Result<(), SceneError> {
         let p = &self.engine.dem().particles;
         let n = self.pos_by_id.len();
+        let slots = &self.slot_by_id;
+        let held = p.len() == n
+            && slots.len() == n
+            && self
+                .pos_by_id
+                .par_iter_mut()
+                .zip(self.radius_by_id.par_iter_mut())
+                .zip(slots.par_iter())
+                .enumerate()
+                .all(|(id, ((x, r), &slot))| {
+                    let slot = slot as usize;
+                    let holds = p.id.get(slot) == Some(&(id as u64));
+                    if holds {
+                        *x = p.position[slot];
+                        *r = p.radius[slot];
+                    }
+                    holds
+                });
+        if held {
+            return Ok(());
+        }
+        self.slot_by_id.clear();
+        self.slot_by_id.resize(n, u32::MAX);
         for i in 0..p.len() {
             let id = p.id[i] as usize;
             if id >= n {
@@ -666,10 +701,14 @@ impl Simulation {
             }
             self.pos_by_id[id] = p.position[i];
             self.radius_by_id[id] = p.radius[i];
+            self.slot_by_id[id] = i as u32;
         }
         Ok(())
     }
 
+    /// The spray zone's and the draft tube's residence trackers, side by
+    /// side on the pool (each is a serial pass over the particles, and
+    /// neither reads the other).
     fn sample_zones(&mut self) -> Result<(), SceneError> {
         if self.spray.is_none() && self.tube_tracker.is_none() {
             return Ok(());
@@ -678,17 +717,23 @@ impl Simulation {
         let dt = self.scene.spray.sample_every as f64 * self.scene.scene.dem_dt;
         let t = self.time;
         let e = |e| SceneError::physics("spray zone", e);
-        if let Some(s) = &mut self.spray {
-            s.tracker
-                .record(&s.zone, t, dt, &self.pos_by_id, &self.radius_by_id)
-                .map_err(e)?;
-            s.in_zone = s.tracker.inside().iter().filter(|&&b| b).count();
-        }
-        if let (Some(tr), Some(zone)) = (&mut self.tube_tracker, tube_zone(&self.apparatus)) {
-            tr.record(&zone, t, dt, &self.pos_by_id, &self.radius_by_id)
-                .map_err(e)?;
-        }
-        Ok(())
+        let (x, r) = (&self.pos_by_id, &self.radius_by_id);
+        let tube = tube_zone(&self.apparatus);
+        let (spray, tube) = rayon::join(
+            || {
+                self.spray.as_mut().map_or(Ok(()), |s| {
+                    s.tracker.record(&s.zone, t, dt, x, r)?;
+                    s.in_zone = s.tracker.inside().iter().filter(|&&b| b).count();
+                    Ok(())
+                })
+            },
+            || match (self.tube_tracker.as_mut(), tube) {
+                (Some(tr), Some(zone)) => tr.record(&zone, t, dt, x, r),
+                _ => Ok(()),
+            },
+        );
+        spray.map_err(e)?;
+        tube.map_err(e)
     }
 
     fn deposit(&mut self) -> Result<(), SceneError> {

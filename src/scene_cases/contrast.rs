@@ -64,27 +64,14 @@ fn data(file: &str) -> PathBuf {
         .join(file)
 }
 
-/// The keys in which the scene may differ from the one that wrote its
-/// checkpoint: the pressure solve's tolerances (the checkpoints were
-/// written at the relative 1e-8 that was the default until 2026-12-17;
-/// the window runs at the scene's). Any other difference is refused: the
-/// start-up state would not be the scene's.
-const MAY_DIFFER: [&str; 2] = ["gas.pressure_tolerance", "gas.divergence_tolerance"];
-
-/// Restore `ckpt` into the scene of `text` and run `window` seconds.
+/// Restore `ckpt` into the scene of `text` and run `window` seconds. A
+/// checkpoint written for another scene is refused (the first differing
+/// key named): the start-up state would not be the scene's.
 pub fn window(text: &str, name: &str, ckpt: &str, window: f64) -> Result<Window, String> {
     let t = Instant::now();
     let scene = Scene::load(text, name).map_err(|e| e.to_string())?;
-    let (mut sim, changed) =
-        checkpoint::read_fork(&data(ckpt), scene).map_err(|e| e.to_string())?;
-    if let Some(key) = changed
-        .iter()
-        .find(|k| !MAY_DIFFER.iter().any(|m| k.starts_with(&format!("{m}:"))))
-    {
-        return Err(format!(
-            "{ckpt}: written for another scene ({key}); make it again (tests/data/contrast/README.md)"
-        ));
-    }
+    let mut sim = checkpoint::read(&data(ckpt), scene)
+        .map_err(|e| format!("{e}; make it again (tests/data/contrast/README.md)"))?;
     let start = sim.time;
     let interval = sim.scene.interval() as f64 * sim.scene.scene.dem_dt;
     if (start - sim.scene.scene.startup).abs() > 0.5 * interval {
@@ -181,17 +168,20 @@ pub(super) fn run(_: &Options) -> Vec<Quantity> {
 }
 
 /// The bound on the Wurster's pass-time CV over the top-spray's. Measured
-/// 0.46 / 0.74 = 0.62. The standard error of a CV from n samples is about
-/// `CV sqrt((1 + 2 CV^2) / 2n)`: 0.037 for the Wurster's 112 passes and
-/// 0.045 for the top-spray's 286, so the ratio is 0.62 +- 0.07; 0.8 sits
-/// 2.5 standard errors above it (a change of the engine that perturbs the
-/// trajectories without changing the physics stays below it), and a ratio
-/// of 1 (no contrast) 5 standard errors.
+/// 0.43 / 0.75 = 0.57 (from the checkpoints made on 2026-12-17; 0.46 /
+/// 0.74 = 0.62 from the earlier ones). The standard error of a CV from n
+/// samples is about `CV sqrt((1 + 2 CV^2) / 2n)`: 0.031 for the Wurster's
+/// 128 passes and 0.041 for the top-spray's 357, so the ratio is 0.57 +-
+/// 0.05; 0.8 sits 4.5 standard errors above it (a change of the engine
+/// that perturbs the trajectories without changing the physics stays
+/// below it; the earlier checkpoints' 0.62 is within 1 of the present
+/// ratio), and a ratio of 1 (no contrast) 8 standard errors.
 const PASS_RATIO: f64 = 0.8;
 /// The bound on the Wurster's wetted-residence CV over the top-spray's.
-/// Measured 0.62 / 0.74 = 0.83 +- 0.07 (207 and 289 wetted particles, the
-/// same standard error): narrower, but by less than the passes, since in
-/// a window of 0.1 s a wetted particle's residence is mostly one pass
-/// cut by the window's ends. The bound is no contrast at all, 1.0, 2.4
-/// standard errors above the measured ratio.
+/// Measured 0.59 / 0.73 = 0.81 +- 0.07 (225 and 354 wetted particles, the
+/// same standard error; 0.83 from the earlier checkpoints): narrower, but
+/// by less than the passes, since in a window of 0.1 s a wetted
+/// particle's residence is mostly one pass cut by the window's ends. The
+/// bound is no contrast at all, 1.0, 3.0 standard errors above the
+/// measured ratio.
 const WETTED_RATIO: f64 = 1.0;

@@ -10,7 +10,8 @@ pub struct CellGrid {
     cell: f64,
     dims: [usize; 3],
     /// `start[c]..start[c + 1]` is the run of `sorted` of cell `c` of the
-    /// particles' box at the last search.
+    /// particles' box at the last search (one entry more than the cells
+    /// and one spare).
     start: Vec<u32>,
     /// The particles in cell order, each cell's in increasing index.
     sorted: Vec<u32>,
@@ -76,9 +77,9 @@ impl CellGrid {
     /// All pairs `(i, j)`, `i < j`, closer than `r_i + r_j + skin`, sorted.
     ///
     /// The particles are counting-sorted by cell (each cell a contiguous
-    /// run, x fastest), so a particle's 27 neighbour cells are 9 runs of
-    /// three cells along x: independent loads, where a linked list of
-    /// cells would chase one pointer per particle visited. Only the cells
+    /// run, x fastest), so the neighbour cells a particle scans are runs of
+    /// cells along x: independent loads, where a linked list of cells
+    /// would chase one pointer per particle visited. Only the cells
     /// of the box the particles span are counted (a bed fills the bottom of
     /// a tall chamber): the same cells and neighbours, so the same pairs.
     pub fn pairs(&mut self, x: &[Vector3<f64>], r: &[f64], skin: f64) -> Vec<(u32, u32)> {
@@ -88,76 +89,103 @@ impl CellGrid {
         }
         let mut xyz = std::mem::take(&mut self.cell_xyz);
         xyz.clear();
-        xyz.extend(x.iter().map(|p| self.coords(p).map(|c| c as u32)));
+        xyz.par_extend(x.par_iter().map(|p| self.coords(p).map(|c| c as u32)));
         self.cell_xyz = xyz;
-        let (mut b0, mut b1) = ([u32::MAX; 3], [0u32; 3]);
-        for c in &self.cell_xyz {
-            for k in 0..3 {
-                b0[k] = b0[k].min(c[k]);
-                b1[k] = b1[k].max(c[k]);
-            }
-        }
+        let (b0, b1) = self
+            .cell_xyz
+            .par_iter()
+            .fold(
+                || ([u32::MAX; 3], [0u32; 3]),
+                |(lo, hi), c| {
+                    (
+                        [0, 1, 2].map(|k| lo[k].min(c[k])),
+                        [0, 1, 2].map(|k| hi[k].max(c[k])),
+                    )
+                },
+            )
+            .reduce(
+                || ([u32::MAX; 3], [0u32; 3]),
+                |a, b| {
+                    (
+                        [0, 1, 2].map(|k| a.0[k].min(b.0[k])),
+                        [0, 1, 2].map(|k| a.1[k].max(b.1[k])),
+                    )
+                },
+            );
         let m = [0, 1, 2].map(|k| (b1[k] - b0[k] + 1) as usize);
         let local = |c: [u32; 3]| -> usize {
             (((c[2] - b0[2]) as usize * m[1]) + (c[1] - b0[1]) as usize) * m[0]
                 + (c[0] - b0[0]) as usize
         };
+        // A counting sort: cell c's count at `c + 2`, summed, leaves c's
+        // first slot at `c + 1`, the cursor of its fill; once filled, that
+        // is where c + 1 begins, so `start[c]..start[c + 1]` is c's run
+        // (the last entry, `n`, is spare).
         self.start.clear();
-        self.start.resize(m[0] * m[1] * m[2] + 1, 0);
+        self.start.resize(m[0] * m[1] * m[2] + 2, 0);
         for &c in &self.cell_xyz {
-            self.start[local(c) + 1] += 1;
+            self.start[local(c) + 2] += 1;
         }
-        for c in 1..self.start.len() {
+        for c in 2..self.start.len() {
             self.start[c] += self.start[c - 1];
         }
         self.sorted.clear();
         self.sorted.resize(n, 0);
-        {
-            // Fill each cell's run in increasing particle index; `start`
-            // is shifted by one cell meanwhile and restored after.
-            let (start, sorted) = (&mut self.start, &mut self.sorted);
-            for (i, &c) in self.cell_xyz.iter().enumerate() {
-                let slot = &mut start[local(c)];
-                sorted[*slot as usize] = i as u32;
-                *slot += 1;
-            }
-            for c in (1..start.len()).rev() {
-                start[c] = start[c - 1];
-            }
-            start[0] = 0;
+        // Each cell's run in increasing particle index.
+        for (i, &c) in self.cell_xyz.iter().enumerate() {
+            let slot = &mut self.start[local(c) + 1];
+            self.sorted[*slot as usize] = i as u32;
+            *slot += 1;
         }
         let this = &*self;
+        // A half stencil: each particle scans its own cell for the
+        // particles after it in index order, and the 13 neighbour cells
+        // after its cell in the grid's order (the next along x, the row
+        // above in y, the plane above in z) for all of theirs, so that each
+        // pair of neighbour cells is scanned once, from its first cell: 5
+        // runs of cells a particle where the full stencil took 9, half the
+        // candidates, and no test of index order outside the own cell.
         // Each worker appends the pairs of a contiguous run of particles to
-        // one vector (no vector per particle), each particle's own sorted;
-        // the runs are joined in order, so the list is the same for any
-        // thread count: sorted by (i, j).
-        (0..n)
+        // one vector (no vector per particle); the runs are joined and
+        // sorted, so the list is the same for any thread count: sorted by
+        // (i, j).
+        let mut pairs = (0..n)
             .into_par_iter()
             .with_min_len(512)
             .fold(Vec::new, |mut mine: Vec<(u32, u32)>, i| {
-                let begin = mine.len();
                 let c = this.cell_xyz[i];
-                // The neighbour cells within the particles' box (the rest
-                // are empty).
-                let lo = |k: usize| c[k].saturating_sub(1).max(b0[k]);
-                let hi = |k: usize| (c[k] + 1).min(b1[k]);
-                for z in lo(2)..=hi(2) {
-                    for y in lo(1)..=hi(1) {
-                        let a = local([lo(0), y, z]);
-                        let b = local([hi(0), y, z]);
-                        let run = this.start[a] as usize..this.start[b + 1] as usize;
-                        for &j in &this.sorted[run] {
-                            let ju = j as usize;
-                            if ju > i {
-                                let reach = r[i] + r[ju] + skin;
-                                if (x[i] - x[ju]).norm_squared() < reach * reach {
-                                    mine.push((i as u32, j));
-                                }
-                            }
+                let (xi, ri) = (x[i], r[i]);
+                let mut scan = |run: std::ops::Range<usize>, after_i: bool| {
+                    for &j in &this.sorted[run] {
+                        let ju = j as usize;
+                        let reach = ri + r[ju] + skin;
+                        if (!after_i || ju > i) && (xi - x[ju]).norm_squared() < reach * reach {
+                            let (a, b) = if ju > i { (i as u32, j) } else { (j, i as u32) };
+                            mine.push((a, b));
                         }
                     }
+                };
+                // The cells of a row along x from `x0` to `x1` (within the
+                // particles' box), as one run.
+                let row = |x0: u32, x1: u32, y: u32, z: u32| {
+                    this.start[local([x0, y, z])] as usize
+                        ..this.start[local([x1, y, z]) + 1] as usize
+                };
+                let lo = |k: usize| c[k].saturating_sub(1).max(b0[k]);
+                let hi = |k: usize| (c[k] + 1).min(b1[k]);
+                let own = local(c);
+                scan(this.start[own] as usize..this.start[own + 1] as usize, true);
+                if c[0] < b1[0] {
+                    scan(row(c[0] + 1, c[0] + 1, c[1], c[2]), false);
                 }
-                mine[begin..].sort_unstable();
+                if c[1] < b1[1] {
+                    scan(row(lo(0), hi(0), c[1] + 1, c[2]), false);
+                }
+                if c[2] < b1[2] {
+                    for y in lo(1)..=hi(1) {
+                        scan(row(lo(0), hi(0), y, c[2] + 1), false);
+                    }
+                }
                 mine
             })
             .reduce(Vec::new, |mut a, mut b| {
@@ -167,6 +195,10 @@ impl CellGrid {
                     a.append(&mut b);
                     a
                 }
-            })
+            });
+        // Each pair once (a pair of particles is in one pair of cells),
+        // so the sorted list is unique.
+        pairs.par_sort_unstable();
+        pairs
     }
 }

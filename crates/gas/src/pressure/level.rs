@@ -415,7 +415,10 @@ impl Level {
         (cn != self.n).then_some(cn)
     }
 
-    /// The next coarser level, or `None` if no axis can be coarsened.
+    /// The next coarser level made afresh, or `None` if no axis can be
+    /// coarsened: the tests' reference for [`Level::coarsen_into`] (the
+    /// solver coarsens into levels it holds or has just sized).
+    #[cfg(test)]
     pub(super) fn coarsen(&self) -> Option<Level> {
         let mut lv = Level::new(self.coarse_size()?, self.periodic);
         self.coarsen_into(&mut lv);

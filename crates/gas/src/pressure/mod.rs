@@ -187,7 +187,9 @@ impl PressureSolver {
                 fine[depth - 1].coarsen_into(&mut coarse[0]);
             } else {
                 self.levels.truncate(depth);
-                let next = self.levels[depth - 1].coarsen().expect("a coarser size");
+                let fine = &self.levels[depth - 1];
+                let mut next = Level::new(size, fine.periodic);
+                fine.coarsen_into(&mut next);
                 self.levels.push(next);
             }
             depth += 1;
