@@ -9,6 +9,9 @@
 //!
 //! `cargo run --release --example dem_poured_bed_timing -- BED.txt BOX_SIDE STEPS`
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use granflow_contact::{
     ContactModel, ContactSpec, DampingMapping, DampingQuadrature, WallMaterial,
 };
@@ -72,16 +75,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t = std::time::Instant::now();
     dem.run(steps)?;
     let s = t.elapsed().as_secs_f64();
-    // FNV-1a over the bits of every position and velocity: equal for two
-    // builds (or thread counts) exactly when their states are identical.
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
-        for c in x.iter().chain(v.iter()) {
-            for byte in c.to_bits().to_le_bytes() {
-                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
+    let hash = engine_timing::state_hash(&dem);
     println!(
         "granflow particles {n} steps {steps} threads {} seconds {s:.3} particle_steps_per_s {:.4e} contacts {} pairs {} rebuilds {} model {} state_fnv {hash:016x}",
         rayon::current_num_threads(),
@@ -97,15 +91,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     // The split by pass (the engine's own timers), on stderr so that the
     // peer script's one line stays as it is.
-    let after = dem.timing();
-    let per_step = |a: f64, b: f64| 1e3 * (a - b) / steps as f64;
     eprintln!(
-        "ms per step: integrate {:.3} lists {:.3} pairs {:.3} walls {:.3} sum {:.3} (of {:.3})",
-        per_step(after.integrate, before.integrate),
-        per_step(after.lists, before.lists),
-        per_step(after.pairs, before.pairs),
-        per_step(after.walls, before.walls),
-        per_step(after.sum, before.sum),
+        "ms per step: {} (of {:.3})",
+        engine_timing::pass_split(&before, &dem.timing(), steps),
         1e3 * s / steps as f64,
     );
     Ok(())

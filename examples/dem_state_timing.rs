@@ -6,23 +6,13 @@
 //!
 //! `[SKIN=m] [SORT_EVERY=n] cargo run --release --example dem_state_timing -- SCENE CHECKPOINT [STEPS] [ROUNDS] [WARMUP]`
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use std::path::Path;
 
 use granflow::{Scene, checkpoint};
 use granflow_dem::Dem;
-
-/// FNV-1a over the bits of every position and velocity.
-fn state_hash(dem: &Dem) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
-        for c in x.iter().chain(v.iter()) {
-            for byte in c.to_bits().to_le_bytes() {
-                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
-    hash
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -62,18 +52,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 dem.run(steps)?;
             }
             let total = 1e3 * t.elapsed().as_secs_f64() / steps as f64;
-            let after = dem.timing();
-            let d = |a: f64, b: f64| 1e3 * (a - b) / steps as f64;
             println!(
-                "{total:.3} ms/step: integrate {:.3} lists {:.3} pairs {:.3} walls {:.3} sum {:.3}; {} pairs, {} touching; state {:016x}",
-                d(after.integrate, before.integrate),
-                d(after.lists, before.lists),
-                d(after.pairs, before.pairs),
-                d(after.walls, before.walls),
-                d(after.sum, before.sum),
+                "{total:.3} ms/step: {}; {} pairs, {} touching; state {:016x}",
+                engine_timing::pass_split(&before, &dem.timing(), steps),
                 dem.stats().pairs,
                 dem.stats().contacts,
-                state_hash(&dem)
+                engine_timing::state_hash(&dem)
             );
         }
         Ok::<(), granflow_dem::DemError>(())

@@ -7,26 +7,15 @@
 //!
 //! `cargo run --release --example wall_share -- SCENE CHECKPOINT [STEPS] [AROUND] [WARMUP]`
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use std::path::Path;
 
 use granflow::{Scene, checkpoint};
 use granflow_dem::{Dem, DemState};
 use granflow_walls::tessellate::revolve;
 use granflow_walls::{Geometry, MeshWall, Wall, WallSet};
-
-/// FNV-1a over the bits of every position and velocity: equal for two
-/// builds exactly when their states are identical.
-fn state_hash(dem: &Dem) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
-        for c in x.iter().chain(v.iter()) {
-            for byte in c.to_bits().to_le_bytes() {
-                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
-    hash
-}
 
 fn run(
     label: &str,
@@ -59,7 +48,7 @@ fn run(
         dem.stats().triangle_candidates,
         dem.stats().pairs,
         dem.stats().contacts,
-        state_hash(dem)
+        engine_timing::state_hash(dem)
     );
     Ok(())
 }
