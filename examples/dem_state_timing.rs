@@ -53,9 +53,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             let total = 1e3 * t.elapsed().as_secs_f64() / steps as f64;
             println!(
-                "{total:.3} ms/step: {}; {} pairs, {} touching; state {:016x}",
+                "{total:.3} ms/step: {}; {} pairs, {} acting, {} touching; state {:016x}",
                 engine_timing::pass_split(&before, &dem.timing(), steps),
                 dem.stats().pairs,
+                dem.stats().acting_pairs,
                 dem.stats().contacts,
                 engine_timing::state_hash(&dem)
             );

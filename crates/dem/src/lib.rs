@@ -10,7 +10,9 @@
 //!   particle has moved half the skin; contact history kept per pair and
 //!   per (wall, feature) across rebuilds; forces computed in parallel and
 //!   summed in a fixed order, so results are bit-identical for any thread
-//!   count; particles re-sorted in memory by cell every few rebuilds
+//!   count (the pairs' outputs gathered per particle, or, where few pairs
+//!   act, only those that do added serially: the same bits, see
+//!   [`ForceSum`]); particles re-sorted in memory by cell every few rebuilds
 //!   (histories follow them), and removed with a count on leaving the
 //!   domain if [`Leaving::Remove`] is chosen (an error otherwise);
 //! - [`fill`]: seeded random and lattice filling;
@@ -50,6 +52,6 @@ pub mod grid;
 pub mod impact;
 pub mod particles;
 
-pub use engine::{Dem, DemConfig, DemState, DemTiming, Leaving, Stats, WallHist};
+pub use engine::{Dem, DemConfig, DemState, DemTiming, ForceSum, Leaving, Stats, WallHist};
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

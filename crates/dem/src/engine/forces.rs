@@ -77,7 +77,17 @@ where
 const SUM_RUN: usize = 1024;
 
 /// Pairs per parallel job of the pair pass.
-const PAIR_RUN: usize = 2048;
+pub(super) const PAIR_RUN: usize = 2048;
+
+/// The sparse force sum is taken when the pairs that act (a non-zero
+/// output), times the threads, are at most this many times the listed
+/// pairs. Its scatter is serial, so it does not gain from more threads,
+/// and the gathering sum does. On this project's 2-core machine the
+/// sparse sum was the faster at both 1 and 2 threads even on the dense
+/// peer bed (10,000 particles, 25,548 of 45,512 pairs touching: 0.30-0.33
+/// against 0.34-0.36 ms a step at 2 threads), so at up to 2 threads it is
+/// always taken; the bound for more threads is not measured.
+const SPARSE_SUM_RATIO: usize = 2;
 
 impl Dem {
     /// The velocities predicted to the full step from the last force,
@@ -123,6 +133,7 @@ impl KernelVisitor for Forces<'_> {
     fn visit<N: NormalLaw, T: TangentialLaw, R: RollingLaw>(self, k: &Kernel<N, T, R>) {
         let d = self.dem;
         let t0 = std::time::Instant::now();
+
         let dt = d.cfg.dt;
         let p = &d.particles;
         let (vp, wp) = (&d.v_pred, &d.w_pred);
@@ -136,8 +147,9 @@ impl KernelVisitor for Forces<'_> {
         // Pairs.
         let pairs = &d.pairs;
         let (e_pp, g_pp) = (d.e_pp, d.g_pp);
-        // One pair in reach: its contact, into its result and history.
-        let near = |i: usize, j: usize, out: &mut PairOut, hist: &mut ContactHistory| -> usize {
+        // One pair in reach: its contact, into its result and history;
+        // whether it touches, and whether it acts (a non-zero output).
+        let near = |i: usize, j: usize, out: &mut PairOut, hist: &mut ContactHistory| {
             let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
                 Some(kin) => {
                     let props =
@@ -147,7 +159,9 @@ impl KernelVisitor for Forces<'_> {
                 None => ContactForce::default(),
             };
             *out = (cf.force, cf.torque_a, cf.torque_b);
-            usize::from(cf.normal_force > 0.0)
+            let zero = Vector3::zeros();
+            let acts = cf.force != zero || cf.torque_a != zero || cf.torque_b != zero;
+            (usize::from(cf.normal_force > 0.0), acts)
         };
         // In runs of pairs, the far test inlined in the loop and the
         // contact called only for pairs in reach (in a fluidized bed nearly
@@ -157,18 +171,27 @@ impl KernelVisitor for Forces<'_> {
         // written again while it stays apart (on the full Wurster's state
         // at 1.22 s this pass took 0.58 ms a step against 0.74).
         let (x, radius) = (&p.position, &p.radius);
-        let contacts: usize = d
+        // Each run also writes the indices of its pairs with a non-zero
+        // output (that act) into its own part of `acting`, and their count,
+        // for the sparse sum.
+        let (contacts, acting_total) = d
             .pair_out
             .par_chunks_mut(PAIR_RUN)
             .zip(d.hist.par_chunks_mut(PAIR_RUN))
             .zip(d.pair_live.par_chunks_mut(PAIR_RUN))
+            .zip(d.acting.par_chunks_mut(PAIR_RUN))
+            .zip(d.run_acting.par_iter_mut())
             .enumerate()
-            .map(|(c, ((out, hist), live))| {
+            .map(|(c, ((((out, hist), live), idx), n_live))| {
                 let base = c * PAIR_RUN;
                 let len = out.len();
-                let (pr, hist, live) =
-                    (&pairs[base..base + len], &mut hist[..len], &mut live[..len]);
-                let mut touching = 0;
+                let (pr, hist, live, idx) = (
+                    &pairs[base..base + len],
+                    &mut hist[..len],
+                    &mut live[..len],
+                    &mut idx[..len],
+                );
+                let (mut touching, mut nl) = (0, 0);
                 for m in 0..len {
                     let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
                     // Fast path: apart by more than the half step the onset
@@ -181,13 +204,21 @@ impl KernelVisitor for Forces<'_> {
                             live[m] = false;
                         }
                     } else {
-                        touching += near(i, j, &mut out[m], &mut hist[m]);
+                        let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
+                        touching += touches;
                         live[m] = true;
+                        // (Most pairs in reach have no force yet: in the
+                        // full Wurster's dense annulus, 15,077 of 74,550
+                        // are in reach and 1,134 touch. Written always,
+                        // kept when it acts: no branch.)
+                        idx[nl] = (base + m) as u32;
+                        nl += usize::from(acts);
                     }
                 }
-                touching
+                *n_live = nl as u32;
+                (touching, nl)
             })
-            .sum();
+            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
         let t1 = std::time::Instant::now();
         // Walls: per particle, histories matched by (wall, feature).
         let walls = &d.walls;
@@ -339,14 +370,46 @@ impl KernelVisitor for Forces<'_> {
             &mut d.wall_hist,
         );
         let t2 = std::time::Instant::now();
-        // Accumulate in a fixed order, then the second half kick.
-        let g = d.cfg.gravity;
-        let (kick, rotation, h) = (self.kick, d.cfg.rotation, 0.5 * dt);
-        let (inc_start, inc, own_start) = (&d.inc_start, &d.inc, &d.own_start);
-        let (pair_out, wall_out) = (&d.pair_out, &d.wall_out);
-        let linear = d.linear_external;
-        let vp = &d.v_pred;
-        let pm = &mut d.particles;
+        // Accumulate in a fixed order, then the second half kick: by
+        // gathering every listed pair's output per particle, or, with few
+        // pairs acting (a fluidized bed), by adding those alone. Both add
+        // the same non-zero terms in the same order.
+        let sparse = match d.force_sum {
+            ForceSum::Auto => {
+                acting_total * rayon::current_num_threads() <= SPARSE_SUM_RATIO * d.pairs.len()
+            }
+            ForceSum::Gather => false,
+            ForceSum::Sparse => true,
+        };
+        if sparse {
+            d.sum_sparse(self.kick);
+        } else {
+            d.sum_gather(self.kick);
+        }
+        d.timing.pairs += (t1 - t0).as_secs_f64();
+        d.timing.walls += (t2 - t1).as_secs_f64();
+        d.timing.sum += t2.elapsed().as_secs_f64();
+        d.stats.contacts = contacts;
+        d.stats.acting_pairs = acting_total;
+        d.stats.wall_contacts = wall_contacts;
+    }
+}
+
+impl Dem {
+    /// The force sum by gathering: per particle, its body, external and
+    /// wall forces, then every listed pair's output through the incidence
+    /// lists (a pair not live holds zeros), then the second half kick.
+    fn sum_gather(&mut self, kick: bool) {
+        if self.incidence_stale {
+            self.build_incidence();
+        }
+        let g = self.cfg.gravity;
+        let (rotation, h, dt) = (self.cfg.rotation, 0.5 * self.cfg.dt, self.cfg.dt);
+        let (inc_start, inc, own_start) = (&self.inc_start, &self.inc, &self.own_start);
+        let (pair_out, wall_out) = (&self.pair_out, &self.wall_out);
+        let linear = self.linear_external;
+        let vp = &self.v_pred;
+        let pm = &mut self.particles;
         let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
         let (velocity, omega) = (&mut pm.velocity, &mut pm.omega);
         let (mass, inertia, ef, et, damping) = (
@@ -414,10 +477,94 @@ impl KernelVisitor for Forces<'_> {
                     }
                 }
             });
-        d.timing.pairs += (t1 - t0).as_secs_f64();
-        d.timing.walls += (t2 - t1).as_secs_f64();
-        d.timing.sum += t2.elapsed().as_secs_f64();
-        d.stats.contacts = contacts;
-        d.stats.wall_contacts = wall_contacts;
+    }
+
+    /// The force sum adding only the pairs that act: the body, external
+    /// and wall forces per particle (in parallel), then each acting pair's
+    /// output onto its two particles in ascending pair order (serially: a
+    /// fluidized bed has few), then the second half kick (in parallel).
+    /// A particle's terms come in the order [`Dem::sum_gather`] adds them
+    /// (its pairs as the second particle, by pair index, before its own
+    /// run), less the pairs whose output is zero. Leaving those out keeps
+    /// the same bits: a sum that starts from a term other than −0 is never
+    /// −0 (round to nearest), and adding or subtracting a zero of either
+    /// sign leaves such a sum as it is; each sum starts from the wall
+    /// term, which is +0 or a sum from +0.
+    fn sum_sparse(&mut self, kick: bool) {
+        let g = self.cfg.gravity;
+        let (rotation, dt) = (self.cfg.rotation, self.cfg.dt);
+        let h = 0.5 * dt;
+        let linear = self.linear_external;
+        let wall_out = &self.wall_out;
+        let vp = &self.v_pred;
+        let pm = &mut self.particles;
+        let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
+        let (mass, ef, et, damping) = (
+            &pm.mass,
+            &pm.external_force,
+            &pm.external_torque,
+            &pm.external_damping,
+        );
+        force
+            .par_chunks_mut(SUM_RUN)
+            .zip(torque.par_chunks_mut(SUM_RUN))
+            .zip(vint.par_chunks_mut(SUM_RUN))
+            .enumerate()
+            .for_each(|(c, ((f, t), vi))| {
+                let base = c * SUM_RUN;
+                let len = f.len();
+                let r = base..base + len;
+                let (t, vi) = (&mut t[..len], &mut vi[..len]);
+                let mass = &mass[r.clone()];
+                let (ef, et, wall_out) = (&ef[r.clone()], &et[r.clone()], &wall_out[r.clone()]);
+                let (vp, damping) = if linear {
+                    (&vp[r.clone()], &damping[r])
+                } else {
+                    (&[][..], &[][..])
+                };
+                for k in 0..len {
+                    let mut fs = g * mass[k] + ef[k] + wall_out[k].0;
+                    if linear {
+                        fs -= vp[k] * damping[k];
+                        vi[k] += vp[k] * dt;
+                    }
+                    f[k] = fs;
+                    t[k] = et[k] + wall_out[k].1;
+                }
+            });
+        for (c, &n) in self.run_acting.iter().enumerate() {
+            let base = c * PAIR_RUN;
+            for &m in &self.acting[base..base + n as usize] {
+                let (i, j) = self.pairs[m as usize];
+                let (i, j) = (i as usize, j as usize);
+                let (pf, ta, tb) = &self.pair_out[m as usize];
+                force[i] += pf;
+                torque[i] += ta;
+                force[j] -= pf;
+                torque[j] += tb;
+            }
+        }
+        if !kick {
+            return;
+        }
+        let inertia = &pm.inertia;
+        pm.velocity
+            .par_chunks_mut(SUM_RUN)
+            .zip(pm.omega.par_chunks_mut(SUM_RUN))
+            .enumerate()
+            .for_each(|(c, (v, w))| {
+                let base = c * SUM_RUN;
+                let len = v.len();
+                let r = base..base + len;
+                let w = &mut w[..len];
+                let (f, t) = (&force[r.clone()], &torque[r.clone()]);
+                let (mass, inertia) = (&mass[r.clone()], &inertia[r]);
+                for k in 0..len {
+                    v[k] += f[k] * (h / mass[k]);
+                    if rotation {
+                        w[k] += t[k] * (h / inertia[k]);
+                    }
+                }
+            });
     }
 }

@@ -7,7 +7,8 @@ use super::*;
 const RUN: usize = 1024;
 
 impl Dem {
-    /// The step's first pass over the particles: the half kick
+    /// The step's first pass over the particles: the last step's second
+    /// half kick where it was deferred ([`Dem::advance`]), the half kick
     /// `v += dt/2 F/m` (and `w`), the drift `x += dt v`, the velocities
     /// predicted to the full step with the same force (`v + dt/2 F/m`, what
     /// the contacts see), and whether any particle moved more than half the
@@ -17,6 +18,9 @@ impl Dem {
         let dt = self.cfg.dt;
         let h = 0.5 * dt;
         let rotation = self.cfg.rotation;
+        // The deferred kick adds `dt/2 F/m` with the same force: the same
+        // term, computed once, added twice in the order of the two passes.
+        let pending = std::mem::take(&mut self.kick_pending);
         let half_skin = 0.5 * self.cfg.skin;
         let (lo, hi) = (self.cfg.lo, self.cfg.hi);
         let p = &mut self.particles;
@@ -44,11 +48,17 @@ impl Dem {
                 let (mut moved, mut outside) = (xb.len() < len, false);
                 for k in 0..len {
                     let kick = f[k] * (h / m[k]);
+                    if pending {
+                        v[k] += kick;
+                    }
                     v[k] += kick;
                     x[k] += v[k] * dt;
                     vp[k] = v[k] + kick;
                     if rotation {
                         let spin = t[k] * (h / ii[k]);
+                        if pending {
+                            w[k] += spin;
+                        }
                         w[k] += spin;
                         wp[k] = w[k] + spin;
                     } else {

@@ -187,30 +187,10 @@ impl Dem {
         self.wall_lists_stale = false;
     }
 
-    /// Make `new` (sorted, `i < j`) the pair list with its histories: the
-    /// incidence lists that the force sum reads (each particle's pairs as
-    /// the second particle, and the run of its own).
+    /// Make `new` (sorted, `i < j`) the pair list with its histories. The
+    /// incidence lists that the gathering force sum reads are made when it
+    /// first needs them (see [`Dem::build_incidence`]).
     pub(super) fn install_pairs(&mut self, new: Vec<(u32, u32)>, hist: Vec<ContactHistory>) {
-        let p = &self.particles;
-        let n = p.len();
-        // A particle's pairs as the second particle (`j`), by pair index;
-        // as the first (`i`), one run of the sorted list, after those.
-        let mut count = vec![0u32; n + 1];
-        let mut own = vec![0u32; n + 1];
-        for &(i, j) in &new {
-            own[i as usize + 1] += 1;
-            count[j as usize + 1] += 1;
-        }
-        for i in 0..n {
-            count[i + 1] += count[i];
-            own[i + 1] += own[i];
-        }
-        let mut fill = count.clone();
-        let mut inc = vec![0u32; new.len()];
-        for (k, &(_, j)) in new.iter().enumerate() {
-            inc[fill[j as usize] as usize] = k as u32;
-            fill[j as usize] += 1;
-        }
         // Every slot is written by the pair pass before the sum reads it:
         // resized, not re-zeroed (14 MB a build for the full Wurster), and
         // so each marked live, for that pass to write.
@@ -220,10 +200,42 @@ impl Dem {
         );
         self.pair_live.clear();
         self.pair_live.resize(new.len(), true);
+        self.acting.resize(new.len(), 0);
+        self.run_acting
+            .resize(new.len().div_ceil(forces::PAIR_RUN), 0);
         self.pairs = new;
         self.hist = hist;
+        self.incidence_stale = true;
+    }
+
+    /// The incidence lists of the pair list: each particle's pairs as the
+    /// second particle (`j`), by pair index, and as the first (`i`), one
+    /// run of the sorted list, after those.
+    pub(super) fn build_incidence(&mut self) {
+        let n = self.particles.len();
+        let mut count = std::mem::take(&mut self.inc_start);
+        let mut own = std::mem::take(&mut self.own_start);
+        count.clear();
+        count.resize(n + 1, 0);
+        own.clear();
+        own.resize(n + 1, 0);
+        for &(i, j) in &self.pairs {
+            own[i as usize + 1] += 1;
+            count[j as usize + 1] += 1;
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+            own[i + 1] += own[i];
+        }
+        let mut fill = count.clone();
+        let inc = &mut self.inc;
+        inc.resize(self.pairs.len(), 0);
+        for (k, &(_, j)) in self.pairs.iter().enumerate() {
+            inc[fill[j as usize] as usize] = k as u32;
+            fill[j as usize] += 1;
+        }
         self.inc_start = count;
-        self.inc = inc;
         self.own_start = own;
+        self.incidence_stale = false;
     }
 }

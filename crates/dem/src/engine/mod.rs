@@ -115,6 +115,8 @@ pub struct Stats {
     pub pairs: usize,
     /// Particle-particle contacts (overlap > 0) in the last step.
     pub contacts: usize,
+    /// Pairs with a non-zero output (force or torque) in the last step.
+    pub acting_pairs: usize,
     /// Particle-wall contacts in the last step.
     pub wall_contacts: usize,
     /// Particles removed on leaving the domain ([`Leaving::Remove`]).
@@ -133,6 +135,22 @@ type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
 /// The tangential histories of one particle's wall contacts, by (wall,
 /// feature).
 pub type WallHist = Vec<(u32, u32, ContactHistory)>;
+
+/// How the force sum adds the pairs' outputs (see [`Dem::set_force_sum`]).
+/// Both ways add the same terms in the same order: the results are the
+/// same bits, and only the cost differs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ForceSum {
+    /// The sparse sum while few pairs act for the threads at hand, the
+    /// gathering sum otherwise.
+    #[default]
+    Auto,
+    /// Per particle in parallel, every listed pair's output through the
+    /// incidence lists (a pair that does not act holds zeros).
+    Gather,
+    /// The outputs of the pairs that act alone, added serially.
+    Sparse,
+}
 
 /// Wall time of the engine by pass (s), summed over the steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -189,6 +207,19 @@ pub struct Dem {
     /// not has both at zero, so the pair pass need not write them again
     /// (see `forces.rs`).
     pair_live: Vec<bool>,
+    /// The indices of the pairs that act (a non-zero output) by run of
+    /// the pair pass, ascending: run `c`'s are the first `run_acting[c]`
+    /// of its part.
+    acting: Vec<u32>,
+    run_acting: Vec<u32>,
+    /// How the force sum is taken.
+    force_sum: ForceSum,
+    /// The last step's second half kick is still to be added (inside
+    /// [`Dem::run`] only; see [`Dem::advance`]).
+    kick_pending: bool,
+    /// The incidence lists (see `lists.rs`), and whether they are older
+    /// than the pair list.
+    incidence_stale: bool,
     inc_start: Vec<u32>,
     inc: Vec<u32>,
     own_start: Vec<u32>,
@@ -286,6 +317,11 @@ impl Dem {
             hist: Vec::new(),
             pair_out: Vec::new(),
             pair_live: Vec::new(),
+            acting: Vec::new(),
+            run_acting: Vec::new(),
+            force_sum: ForceSum::Auto,
+            kick_pending: false,
+            incidence_stale: true,
             inc_start: Vec::new(),
             inc: Vec::new(),
             own_start: Vec::new(),
@@ -492,6 +528,13 @@ impl Dem {
         &self.cfg
     }
 
+    /// Choose how the force sum adds the pairs' outputs ([`ForceSum`]):
+    /// the same bits either way, for comparing their costs and testing
+    /// that they agree. [`ForceSum::Auto`] is the default.
+    pub fn set_force_sum(&mut self, how: ForceSum) {
+        self.force_sum = how;
+    }
+
     /// Switch the rotation on or off from the next step (off: the angular
     /// velocities are zeroed and stay zero).
     pub fn set_rotation(&mut self, on: bool) {
@@ -508,6 +551,15 @@ impl Dem {
 impl Dem {
     /// Advance one step.
     pub fn step(&mut self) -> Result<(), DemError> {
+        self.advance(false)
+    }
+
+    /// One step; with `defer`, its second half kick is left to the next
+    /// step's first sweep ([`Dem::kick_drift_predict`]), which adds the
+    /// same term to the same velocities first, so that the velocities
+    /// make one pass over memory fewer. Only [`Dem::run`] defers, and
+    /// never on its last step: the state a caller sees is always whole.
+    fn advance(&mut self, defer: bool) -> Result<(), DemError> {
         let t0 = std::time::Instant::now();
         self.last_order = None;
         let (moved, outside) = self.kick_drift_predict();
@@ -538,7 +590,8 @@ impl Dem {
             }
         }
         self.timing.lists += t1.elapsed().as_secs_f64();
-        self.evaluate_forces(true);
+        self.evaluate_forces(!defer);
+        self.kick_pending = defer;
         self.time += self.cfg.dt;
         self.stats.steps += 1;
         Ok(())
@@ -547,11 +600,12 @@ impl Dem {
     /// Run `n` steps. The loop runs on a worker of the current rayon pool,
     /// so that the parallel loops of each step do not hand work over from a
     /// non-worker thread every time (measured: 18 % of a step in context
-    /// switches otherwise).
+    /// switches otherwise). Each step but the last leaves its second half
+    /// kick to the next (the same bits as `n` calls of [`Dem::step`]).
     pub fn run(&mut self, n: usize) -> Result<(), DemError> {
         rayon::scope(|_| {
-            for _ in 0..n {
-                self.step()?;
+            for s in 0..n {
+                self.advance(s + 1 < n)?;
             }
             Ok(())
         })
