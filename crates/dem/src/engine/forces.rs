@@ -89,6 +89,23 @@ pub(super) const PAIR_RUN: usize = 2048;
 /// always taken; the bound for more threads is not measured.
 const SPARSE_SUM_RATIO: usize = 2;
 
+/// Whether two spheres apart by `-overlap` (the kinematics' own
+/// `r_a + r_b - |x_a - x_b|`), with the relative velocity `dv` of their
+/// centres and `spin = w_a r_a + w_b r_b`, cannot begin to touch within the
+/// half step, whatever the direction of either: the kernel then clears the
+/// pair's history and gives zero (`Kernel::evaluate` for `overlap <= 0`,
+/// whose onset impulse needs `overlap - dt/2 v_n > 0`). The spin's term of
+/// the contact velocity is normal to the line of centres, so
+/// `|v_n| <= |dv| + |spin|` bounds its rounding too, and
+/// `dt/2 |v_n| < -overlap` holds where
+/// `dt^2/2 (|dv|^2 + |spin|^2) < overlap^2`; the factor `1 + 1e-6` covers
+/// the rounding of both sides (relative 1e-16 each). False for anything
+/// not finite.
+fn idle(overlap: f64, dv: Vector3<f64>, spin: Vector3<f64>, dt: f64) -> bool {
+    let speed2 = dv.norm_squared() + spin.norm_squared();
+    overlap < 0.0 && 0.5 * dt * dt * speed2 * (1.0 + 1e-6) < overlap * overlap
+}
+
 impl Dem {
     /// The velocities predicted to the full step from the last force,
     /// `v + dt/2 F/m` (and `w`), which the contacts see. The step computes
@@ -163,6 +180,18 @@ impl KernelVisitor for Forces<'_> {
             let acts = cf.force != zero || cf.torque_a != zero || cf.torque_b != zero;
             (usize::from(cf.normal_force > 0.0), acts)
         };
+        // A pair in reach that cannot begin to touch within the half step
+        // ([`idle`]); in the full Wurster most pairs in reach are such
+        // (about 14,000 of 15,000), and the kernel's path cost them about
+        // 47 ns each.
+        // (Touching pairs, most of a dense bed's, skip the test.)
+        let idle = |i: usize, j: usize, dist2: f64| {
+            let rsum = p.radius[i] + p.radius[j];
+            dist2 > rsum * rsum && {
+                let spin = wp[i] * p.radius[i] + wp[j] * p.radius[j];
+                idle(rsum - dist2.sqrt(), vp[i] - vp[j], spin, dt)
+            }
+        };
         // In runs of pairs, the far test inlined in the loop and the
         // contact called only for pairs in reach (in a fluidized bed nearly
         // every listed pair is apart: 721 of 62,016 in the full Wurster).
@@ -197,7 +226,8 @@ impl KernelVisitor for Forces<'_> {
                     // Fast path: apart by more than the half step the onset
                     // impulse looks ahead (a relative speed of up to 50 m/s).
                     let ahead = radius[i] + radius[j] + 25.0 * dt;
-                    if (x[i] - x[j]).norm_squared() > ahead * ahead {
+                    let dist2 = (x[i] - x[j]).norm_squared();
+                    if dist2 > ahead * ahead || idle(i, j, dist2) {
                         if live[m] {
                             hist[m] = ContactHistory::default();
                             out[m] = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
@@ -566,5 +596,84 @@ impl Dem {
                     }
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use granflow_contact::{ContactModel, ContactSpec, DampingQuadrature, RollingModel};
+    use proptest::prelude::*;
+
+    fn unit(theta: f64, phi: f64) -> Vector3<f64> {
+        Vector3::new(
+            theta.sin() * phi.cos(),
+            theta.sin() * phi.sin(),
+            theta.cos(),
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+        /// Wherever [`idle`] holds, the kernel gives nothing and clears
+        /// the history, for pairs from touching to 60 um apart, closing
+        /// at up to twice the speed the gap needs to close in half a step,
+        /// in any direction, spinning up to 2e4 rad/s.
+        #[test]
+        fn an_idle_pair_gets_nothing(
+            ra in 5e-4f64..2e-3, rb in 5e-4f64..2e-3,
+            gap in 0.0f64..6e-5,
+            th in 0.0f64..3.2, ph in 0.0f64..6.3,
+            tv in 0.0f64..3.2, pv in 0.0f64..6.3,
+            closing in 0.0f64..2.0,
+            wa in -2e4f64..2e4, wb in -2e4f64..2e4,
+            dt in 1e-7f64..5e-6,
+            rolling: bool,
+        ) {
+            let n = unit(th, ph);
+            let (xa, xb) = (n * (ra + rb + gap), Vector3::zeros());
+            let dist2 = (xa - xb).norm_squared();
+            let overlap = (ra + rb) - dist2.sqrt();
+            // The speed at which the gap closes in half a step, scaled,
+            // towards the other sphere or anywhere.
+            let speed = closing * 2.0 * gap / dt;
+            let dir = if closing < 1.0 { -n } else { unit(tv, pv) };
+            let (va, vb) = (dir * speed, Vector3::zeros());
+            let (oa, ob) = (unit(tv, ph) * wa, unit(ph, tv) * wb);
+            let spin = oa * ra + ob * rb;
+            if idle(overlap, va - vb, spin, dt) {
+                let mut spec = ContactSpec::hertz_mindlin(0.8, 0.3);
+                spec.damping_quadrature = DampingQuadrature::StepAveraged;
+                if rolling {
+                    spec.rolling = RollingModel::Epsd { coefficient: 0.1, damping_ratio: 0.3 };
+                }
+                let model = ContactModel::new(spec).unwrap();
+                let a = SphereMotion { position: xa, velocity: va, omega: oa, radius: ra };
+                let b = SphereMotion { position: xb, velocity: vb, omega: ob, radius: rb };
+                let kin = ContactKinematics::sphere_sphere(&a, &b).unwrap();
+                prop_assert_eq!(kin.overlap, overlap);
+                let props = pair_props(1e8, 4e7, ra, rb, 1e-5, 2e-5);
+                let mut hist = ContactHistory {
+                    tangential: Vector3::new(1e-6, 0.0, 0.0),
+                    rolling: Vector3::new(0.0, 1e-9, 0.0),
+                };
+                let cf = model.evaluate(&props, &kin, &mut hist, dt);
+                prop_assert_eq!(cf.force, Vector3::zeros());
+                prop_assert_eq!(cf.torque_a, Vector3::zeros());
+                prop_assert_eq!(cf.torque_b, Vector3::zeros());
+                prop_assert_eq!(hist, ContactHistory::default());
+            }
+        }
+    }
+
+    /// The bound is not empty: a pair 10 um apart at rest is idle, one
+    /// closing the gap within the half step is not.
+    #[test]
+    fn idle_separates_the_cases() {
+        let z = Vector3::zeros();
+        assert!(idle(-1e-5, z, z, 2e-6));
+        assert!(!idle(-1e-5, Vector3::new(0.0, 0.0, 10.0), z, 2e-6));
+        assert!(!idle(0.0, z, z, 2e-6));
+        assert!(!idle(f64::NAN, z, z, 2e-6));
     }
 }
