@@ -564,15 +564,33 @@ impl Simulation {
             self.freeze_gas()?;
             self.timers.gas_at_particles += t.elapsed().as_secs_f64();
         }
-        for _ in 0..interval {
-            if coupled {
+        // The DEM steps in runs up to the next sample (or the interval's
+        // end), one at a time only where gas forces are due before each.
+        let one_by_one = match &self.engine {
+            Engine::Coupled(c) => c.forces_each_step(),
+            Engine::Dem(_) => false,
+        };
+        let mut taken = 0;
+        while taken < interval {
+            let to_sample = if tracking {
+                every - self.dem_steps % every
+            } else {
+                u64::MAX
+            };
+            let k = if one_by_one {
+                1
+            } else {
+                to_sample.min((interval - taken) as u64) as usize
+            };
+            if one_by_one {
                 let t = Instant::now();
                 self.gas_forces()?;
                 self.timers.gas_forces += t.elapsed().as_secs_f64();
             }
             let t = Instant::now();
-            self.dem_step()?;
+            self.dem_run(k)?;
             self.timers.dem += t.elapsed().as_secs_f64();
+            taken += k;
             if tracking && self.dem_steps.is_multiple_of(every) && self.statistics_on() {
                 let t = Instant::now();
                 self.sample_zones()?;
@@ -647,14 +665,17 @@ impl Simulation {
             .map_err(|e| SceneError::physics("gas forces", e))
     }
 
-    fn dem_step(&mut self) -> Result<(), SceneError> {
-        match &mut self.engine {
-            Engine::Dem(d) => d.step().map_err(|e| SceneError::physics("dem", e))?,
-            Engine::Coupled(c) => c.dem_step().map_err(|e| SceneError::physics("dem", e))?,
-        }
-        self.dem_steps += 1;
+    /// `k` DEM steps at once (see [`Dem::run`]); the steps taken are
+    /// counted also when one fails.
+    fn dem_run(&mut self, k: usize) -> Result<(), SceneError> {
+        let before = self.engine.dem().stats().steps;
+        let done = match &mut self.engine {
+            Engine::Dem(d) => d.run(k).map_err(|e| SceneError::physics("dem", e)),
+            Engine::Coupled(c) => c.dem_run(k).map_err(|e| SceneError::physics("dem", e)),
+        };
+        self.dem_steps += self.engine.dem().stats().steps - before;
         self.time = self.dem_steps as f64 * self.scene.scene.dem_dt;
-        Ok(())
+        done
     }
 
     /// Positions and radii in particle-id order (the trackers' order).

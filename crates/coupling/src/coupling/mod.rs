@@ -469,15 +469,48 @@ impl Coupling {
         Ok(())
     }
 
+    /// Whether [`Coupling::gas_forces`] has work before each DEM step
+    /// (not with frozen drag): only then must the steps be taken one at a
+    /// time, and not with [`Coupling::dem_run`].
+    pub fn forces_each_step(&self) -> bool {
+        !self.fused
+    }
+
     /// Stage 3: one DEM step. The particle count must not change; where
     /// the engine re-sorted the particles in memory, the interval's
     /// per-particle state follows them.
     pub fn dem_step(&mut self) -> Result<(), CouplingError> {
+        self.dem_steps(1, false)
+    }
+
+    /// Stage 3 for `k` steps at once with [`Dem::run`] (each step's
+    /// second half kick left to the next), where no gas force is due
+    /// between them ([`Coupling::forces_each_step`] false); the same bits
+    /// as `k` calls of [`Coupling::dem_step`]. With per-step forces, an
+    /// error naming the parameter.
+    pub fn dem_run(&mut self, k: usize) -> Result<(), CouplingError> {
+        if self.forces_each_step() && k > 1 {
+            return Err(CouplingError::InvalidParameter {
+                name: "steps at once",
+                value: k as f64,
+                expected: "1 unless the drag is frozen (its gas forces are due before each step)",
+            });
+        }
+        self.dem_steps(k, true)
+    }
+
+    fn dem_steps(&mut self, k: usize, run: bool) -> Result<(), CouplingError> {
         let n = self.frozen.len();
         let t2 = Instant::now();
-        self.dem.step()?;
+        let before = self.dem.stats().steps;
+        let done = if run {
+            self.dem.run(k)
+        } else {
+            self.dem.step()
+        };
         self.timing.dem_s += t2.elapsed().as_secs_f64();
-        self.steps_in_interval += 1;
+        self.steps_in_interval += (self.dem.stats().steps - before) as usize;
+        done?;
         if self.dem.particles.len() != n {
             return Err(CouplingError::InvalidParameter {
                 name: "particle count",

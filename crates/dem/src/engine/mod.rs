@@ -602,12 +602,28 @@ impl Dem {
     /// non-worker thread every time (measured: 18 % of a step in context
     /// switches otherwise). Each step but the last leaves its second half
     /// kick to the next (the same bits as `n` calls of [`Dem::step`]).
+    ///
+    /// [`Dem::last_order`] is then the order of all its steps' re-orders
+    /// together, up to an error.
     pub fn run(&mut self, n: usize) -> Result<(), DemError> {
         rayon::scope(|_| {
+            let mut order: Option<Vec<usize>> = None;
+            let mut done = Ok(());
             for s in 0..n {
-                self.advance(s + 1 < n)?;
+                done = self.advance(s + 1 < n);
+                // Two re-orders in turn: `x2[i] = x1[o[i]] = x0[a[o[i]]]`.
+                if let Some(o) = self.last_order.take() {
+                    order = Some(match order {
+                        None => o,
+                        Some(a) => o.iter().map(|&k| a[k]).collect(),
+                    });
+                }
+                if done.is_err() {
+                    break;
+                }
             }
-            Ok(())
+            self.last_order = order;
+            done
         })
     }
 

@@ -45,9 +45,10 @@ impl Dem {
         Ok(())
     }
 
-    /// If the last step (or [`Dem::reorder`]) re-ordered or removed
-    /// particles, the order it applied (`order[new] = old`), so that a
-    /// caller keeping per-particle state can follow it.
+    /// If the last step, run (all its steps together) or [`Dem::reorder`]
+    /// re-ordered or removed particles, the order it applied
+    /// (`order[new] = old`), so that a caller keeping per-particle state
+    /// can follow it.
     pub fn last_order(&self) -> Option<&[usize]> {
         self.last_order.as_deref()
     }
