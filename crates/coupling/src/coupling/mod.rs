@@ -510,14 +510,16 @@ impl Coupling {
         };
         self.timing.dem_s += t2.elapsed().as_secs_f64();
         self.steps_in_interval += (self.dem.stats().steps - before) as usize;
-        done?;
         if self.dem.particles.len() != n {
+            done?;
             return Err(CouplingError::InvalidParameter {
                 name: "particle count",
                 value: self.dem.particles.len() as f64,
                 expected: "constant in a coupled run (the engine removed particles: use Leaving::Error)",
             });
         }
+        // (Also before an error part-way through a run: the steps taken
+        // are kept, and their re-orders with them.)
         if let Some(order) = self.dem.last_order() {
             let t = Instant::now();
             self.frozen = order.iter().map(|&o| self.frozen[o]).collect();
@@ -525,7 +527,7 @@ impl Coupling {
             self.velocity_sum = order.iter().map(|&o| self.velocity_sum[o]).collect();
             self.timing.coupling_s += t.elapsed().as_secs_f64();
         }
-        Ok(())
+        done.map_err(CouplingError::from)
     }
 
     /// Stage 5: the gas step with the new eps and the source; the

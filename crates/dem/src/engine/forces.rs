@@ -150,7 +150,6 @@ impl KernelVisitor for Forces<'_> {
     fn visit<N: NormalLaw, T: TangentialLaw, R: RollingLaw>(self, k: &Kernel<N, T, R>) {
         let d = self.dem;
         let t0 = std::time::Instant::now();
-
         let dt = d.cfg.dt;
         let p = &d.particles;
         let (vp, wp) = (&d.v_pred, &d.w_pred);
@@ -211,7 +210,7 @@ impl KernelVisitor for Forces<'_> {
             .zip(d.acting.par_chunks_mut(PAIR_RUN))
             .zip(d.run_acting.par_iter_mut())
             .enumerate()
-            .map(|(c, ((((out, hist), live), idx), n_live))| {
+            .map(|(c, ((((out, hist), live), idx), n_acting))| {
                 let base = c * PAIR_RUN;
                 let len = out.len();
                 let (pr, hist, live, idx) = (
@@ -220,7 +219,7 @@ impl KernelVisitor for Forces<'_> {
                     &mut live[..len],
                     &mut idx[..len],
                 );
-                let (mut touching, mut nl) = (0, 0);
+                let (mut touching, mut na) = (0, 0);
                 for m in 0..len {
                     let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
                     // Fast path: apart by more than the half step the onset
@@ -237,16 +236,15 @@ impl KernelVisitor for Forces<'_> {
                         let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
                         touching += touches;
                         live[m] = true;
-                        // (Most pairs in reach have no force yet: in the
-                        // full Wurster's dense annulus, 15,077 of 74,550
-                        // are in reach and 1,134 touch. Written always,
-                        // kept when it acts: no branch.)
-                        idx[nl] = (base + m) as u32;
-                        nl += usize::from(acts);
+                        // (The touching pairs act, and an approaching
+                        // pair's onset impulse may. Written always, kept
+                        // when it acts: no branch.)
+                        idx[na] = (base + m) as u32;
+                        na += usize::from(acts);
                     }
                 }
-                *n_live = nl as u32;
-                (touching, nl)
+                *n_acting = na as u32;
+                (touching, na)
             })
             .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
         let t1 = std::time::Instant::now();
@@ -516,10 +514,11 @@ impl Dem {
     /// A particle's terms come in the order [`Dem::sum_gather`] adds them
     /// (its pairs as the second particle, by pair index, before its own
     /// run), less the pairs whose output is zero. Leaving those out keeps
-    /// the same bits: a sum that starts from a term other than −0 is never
-    /// −0 (round to nearest), and adding or subtracting a zero of either
-    /// sign leaves such a sum as it is; each sum starts from the wall
-    /// term, which is +0 or a sum from +0.
+    /// the same bits. Each sum adds its wall term (+0, or a sum from +0,
+    /// so never −0) before any pair's, and under round to nearest `a + w`
+    /// is −0 only if both are, so the sum is not −0 from then on; adding
+    /// or subtracting a zero of either sign leaves a sum that is not −0
+    /// as it is.
     fn sum_sparse(&mut self, kick: bool) {
         let g = self.cfg.gravity;
         let (rotation, dt) = (self.cfg.rotation, self.cfg.dt);
