@@ -8,7 +8,8 @@
 //! [`Dem::run`] leaves each step's second half kick to the next step's
 //! first sweep: a run in pieces of any length must match single steps,
 //! bit for bit, also when a particle leaves the domain part-way (an
-//! error) and when one is removed.
+//! error) and when one is removed, and its order ([`Dem::last_order`])
+//! must be its steps' re-orders composed.
 
 use granflow_contact::{ContactModel, ContactSpec};
 use granflow_dem::fill::{Rng, random_fill};
@@ -189,10 +190,18 @@ proptest! {
 fn pieces_match_steps(bed: Bed, pieces: &[usize]) {
     let (mut a, mut b) = (bed.make(ForceSum::Auto), bed.make(ForceSum::Auto));
     for &k in pieces {
+        let ids = a.particles.id.clone();
         let ra = a.run(k).map_err(|e| e.to_string());
         let rb = (0..k).try_for_each(|_| b.step()).map_err(|e| e.to_string());
         assert_eq!(ra, rb);
         assert!(bits(&a) == bits(&b), "states differ after a piece of {k}");
+        // The run's order is its steps' re-orders composed: it takes the
+        // ids before the run to those after.
+        let now = &a.particles.id;
+        match a.last_order() {
+            Some(o) => assert!(o.iter().zip(now).all(|(&old, &id)| ids[old] == id)),
+            None => assert_eq!(&ids, now),
+        }
         if ra.is_err() {
             return;
         }
