@@ -423,6 +423,27 @@ impl KernelVisitor for Forces<'_> {
     }
 }
 
+/// The start of a particle's force sum, as both sums take it: gravity,
+/// the external force and the wall force, then, with the linear external
+/// force on (`linear`: the predicted velocity, the damping and the
+/// velocity integral to advance), less `c v`.
+#[inline(always)]
+fn force_before_pairs(
+    g: Vector3<f64>,
+    mass: f64,
+    external: Vector3<f64>,
+    wall: Vector3<f64>,
+    linear: Option<(Vector3<f64>, f64, &mut Vector3<f64>)>,
+    dt: f64,
+) -> Vector3<f64> {
+    let mut fs = g * mass + external + wall;
+    if let Some((vp, damping, vi)) = linear {
+        fs -= vp * damping;
+        *vi += vp * dt;
+    }
+    fs
+}
+
 impl Dem {
     /// The force sum by gathering: per particle, its body, external and
     /// wall forces, then every listed pair's output through the incidence
@@ -475,11 +496,8 @@ impl Dem {
                     (&[][..], &[][..])
                 };
                 for k in 0..len {
-                    let mut fs = g * mass[k] + ef[k] + wall_out[k].0;
-                    if linear {
-                        fs -= vp[k] * damping[k];
-                        vi[k] += vp[k] * dt;
-                    }
+                    let lin = linear.then(|| (vp[k], damping[k], &mut vi[k]));
+                    let mut fs = force_before_pairs(g, mass[k], ef[k], wall_out[k].0, lin, dt);
                     let mut ts = et[k] + wall_out[k].1;
                     // In pair order: the pairs (j, i), j < i, come before the
                     // run of i's own (i, j) in the sorted list. Every pair is
@@ -552,12 +570,8 @@ impl Dem {
                     (&[][..], &[][..])
                 };
                 for k in 0..len {
-                    let mut fs = g * mass[k] + ef[k] + wall_out[k].0;
-                    if linear {
-                        fs -= vp[k] * damping[k];
-                        vi[k] += vp[k] * dt;
-                    }
-                    f[k] = fs;
+                    let lin = linear.then(|| (vp[k], damping[k], &mut vi[k]));
+                    f[k] = force_before_pairs(g, mass[k], ef[k], wall_out[k].0, lin, dt);
                     t[k] = et[k] + wall_out[k].1;
                 }
             });
