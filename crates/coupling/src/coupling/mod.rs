@@ -480,7 +480,7 @@ impl Coupling {
     /// the engine re-sorted the particles in memory, the interval's
     /// per-particle state follows them.
     pub fn dem_step(&mut self) -> Result<(), CouplingError> {
-        self.dem_steps(1, false)
+        self.dem_steps(1)
     }
 
     /// Stage 3 for `k` steps at once with [`Dem::run`] (each step's
@@ -496,18 +496,15 @@ impl Coupling {
                 expected: "1 unless the drag is frozen (its gas forces are due before each step)",
             });
         }
-        self.dem_steps(k, true)
+        self.dem_steps(k)
     }
 
-    fn dem_steps(&mut self, k: usize, run: bool) -> Result<(), CouplingError> {
+    /// `k` steps with [`Dem::run`] (one step: the same as [`Dem::step`]).
+    fn dem_steps(&mut self, k: usize) -> Result<(), CouplingError> {
         let n = self.frozen.len();
         let t2 = Instant::now();
         let before = self.dem.stats().steps;
-        let done = if run {
-            self.dem.run(k)
-        } else {
-            self.dem.step()
-        };
+        let done = self.dem.run(k);
         self.timing.dem_s += t2.elapsed().as_secs_f64();
         self.steps_in_interval += (self.dem.stats().steps - before) as usize;
         if self.dem.particles.len() != n {

@@ -101,7 +101,7 @@ const SPARSE_SUM_RATIO: usize = 2;
 /// `dt^2/2 (|dv|^2 + |spin|^2) < overlap^2`; the factor `1 + 1e-6` covers
 /// the rounding of both sides (relative 1e-16 each). False for anything
 /// not finite.
-fn idle(overlap: f64, dv: Vector3<f64>, spin: Vector3<f64>, dt: f64) -> bool {
+fn idle_apart(overlap: f64, dv: Vector3<f64>, spin: Vector3<f64>, dt: f64) -> bool {
     let speed2 = dv.norm_squared() + spin.norm_squared();
     overlap < 0.0 && 0.5 * dt * dt * speed2 * (1.0 + 1e-6) < overlap * overlap
 }
@@ -180,7 +180,7 @@ impl KernelVisitor for Forces<'_> {
             (usize::from(cf.normal_force > 0.0), acts)
         };
         // A pair in reach that cannot begin to touch within the half step
-        // ([`idle`]); in the full Wurster most pairs in reach are such
+        // ([`idle_apart`]); in the full Wurster most pairs in reach are such
         // (about 14,000 of 15,000), and the kernel's path cost them about
         // 47 ns each.
         // (Touching pairs, most of a dense bed's, skip the test.)
@@ -188,7 +188,7 @@ impl KernelVisitor for Forces<'_> {
             let rsum = p.radius[i] + p.radius[j];
             dist2 > rsum * rsum && {
                 let spin = wp[i] * p.radius[i] + wp[j] * p.radius[j];
-                idle(rsum - dist2.sqrt(), vp[i] - vp[j], spin, dt)
+                idle_apart(rsum - dist2.sqrt(), vp[i] - vp[j], spin, dt)
             }
         };
         // In runs of pairs, the far test inlined in the loop and the
@@ -628,7 +628,7 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(2000))]
-        /// Wherever [`idle`] holds, the kernel gives nothing and clears
+        /// Wherever [`idle_apart`] holds, the kernel gives nothing and clears
         /// the history, for pairs from touching to 60 um apart, closing
         /// at up to twice the speed the gap needs to close in half a step,
         /// in any direction, spinning up to 2e4 rad/s.
@@ -654,7 +654,7 @@ mod tests {
             let (va, vb) = (dir * speed, Vector3::zeros());
             let (oa, ob) = (unit(tv, ph) * wa, unit(ph, tv) * wb);
             let spin = oa * ra + ob * rb;
-            if idle(overlap, va - vb, spin, dt) {
+            if idle_apart(overlap, va - vb, spin, dt) {
                 let mut spec = ContactSpec::hertz_mindlin(0.8, 0.3);
                 spec.damping_quadrature = DampingQuadrature::StepAveraged;
                 if rolling {
@@ -684,9 +684,9 @@ mod tests {
     #[test]
     fn idle_separates_the_cases() {
         let z = Vector3::zeros();
-        assert!(idle(-1e-5, z, z, 2e-6));
-        assert!(!idle(-1e-5, Vector3::new(0.0, 0.0, 10.0), z, 2e-6));
-        assert!(!idle(0.0, z, z, 2e-6));
-        assert!(!idle(f64::NAN, z, z, 2e-6));
+        assert!(idle_apart(-1e-5, z, z, 2e-6));
+        assert!(!idle_apart(-1e-5, Vector3::new(0.0, 0.0, 10.0), z, 2e-6));
+        assert!(!idle_apart(0.0, z, z, 2e-6));
+        assert!(!idle_apart(f64::NAN, z, z, 2e-6));
     }
 }
