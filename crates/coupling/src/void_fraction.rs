@@ -113,6 +113,11 @@ pub fn particle_cells(
     r: f64,
     out: &mut Vec<(u32, f64)>,
 ) -> Option<f64> {
+    if method == VoidFraction::Divided && divided_two_per_axis(mesh, x, r, out) {
+        // (Its cells are open and hold the centre's: the home cell is
+        // open, not displaced.)
+        return Some(0.0);
+    }
     let (home, displaced) = home_cell(mesh, x)?;
     if displaced {
         // A centre in a stair-stepped wall cell: the whole volume to the
@@ -125,43 +130,160 @@ pub fn particle_cells(
             out.push((home as u32, 1.0));
             Some(0.0)
         }
-        VoidFraction::Divided => {
-            // The cell coordinate of each lattice offset per axis (the
-            // point's cell is the combination: 12 floors instead of 96),
-            // as `Mesh::cell_at` computes it for the point `x + p r`.
-            let (lo, h, n) = (mesh.lo(), mesh.h(), mesh.n());
-            let mut at = [[None::<isize>; 4]; 3];
-            for a in 0..3 {
-                for (k, &o) in OFFSETS.iter().enumerate() {
-                    let f = ((x[a] + o * r - lo[a]) / h[a]).floor();
-                    if f >= 0.0 && f < n[a] as f64 {
-                        at[a][k] = Some(f as isize);
-                    }
-                }
+        VoidFraction::Divided => Some(divided_any(mesh, x, r, home, out)),
+    }
+}
+
+/// The divided rule where the four lattice offsets fall in at most two
+/// cells along each axis, all inside the mesh and open (every particle
+/// whose cells are at least 1.5 radii wide, away from walls): each of the
+/// up-to-eight cells' weight from the table of [`SPLITS`], in the order
+/// of first appearance that the point-by-point rule gives. Weights are
+/// counts of 1/32, so the same bits as adding 1/32 per point. `false`
+/// (nothing appended) where this does not apply.
+///
+/// The cells include the centre's: along each axis its cell lies between
+/// those of the offsets -1/4 and +1/4 (each rounding is monotone), and
+/// the eight points with those offsets are all inside the sphere.
+fn divided_two_per_axis(mesh: &Mesh, x: &Vector3<f64>, r: f64, out: &mut Vec<(u32, f64)>) -> bool {
+    let (lo, h, n) = (mesh.lo(), mesh.h(), mesh.n());
+    let mut low = [0isize; 3];
+    let mut split = [0usize; 3];
+    for a in 0..3 {
+        // The cell coordinate of each offset, as `Mesh::cell_at` computes
+        // it for the point `x + o r`: non-decreasing in the offset (each
+        // rounding is monotone), so the ends bound the rest; inside the
+        // mesh exactly when the ends' quotients are in [0, n), and there
+        // the truncating cast is the floor.
+        let q = [
+            (x[a] + OFFSETS[0] * r - lo[a]) / h[a],
+            (x[a] + OFFSETS[1] * r - lo[a]) / h[a],
+            (x[a] + OFFSETS[2] * r - lo[a]) / h[a],
+            (x[a] + OFFSETS[3] * r - lo[a]) / h[a],
+        ];
+        if !(q[0] >= 0.0 && q[3] < n[a] as f64) {
+            return false;
+        }
+        let f = [q[0] as usize, q[1] as usize, q[2] as usize, q[3] as usize];
+        if f[3] - f[0] > 1 {
+            return false;
+        }
+        low[a] = f[0] as isize;
+        split[a] = f.iter().filter(|&&v| v == f[0]).count();
+    }
+    let table = &SPLITS[split[0] - 1][split[1] - 1][split[2] - 1];
+    let start = out.len();
+    for &(bin, count) in &table.bins[..table.len as usize] {
+        let c = mesh.idx(
+            low[0] + isize::from(bin & 1),
+            low[1] + isize::from((bin >> 1) & 1),
+            low[2] + isize::from((bin >> 2) & 1),
+        );
+        if mesh.is_solid(c) {
+            out.truncate(start);
+            return false;
+        }
+        out.push((c as u32, f64::from(count) / 32.0));
+    }
+    true
+}
+
+/// The divided rule in general (cells narrower than 1.5 radii, or the
+/// particle partly outside the mesh or over blocked cells, whose
+/// sub-volumes go to `home`): the returned fraction moved.
+fn divided_any(
+    mesh: &Mesh,
+    x: &Vector3<f64>,
+    r: f64,
+    home: usize,
+    out: &mut Vec<(u32, f64)>,
+) -> f64 {
+    // The cell coordinate of each lattice offset per axis (the point's
+    // cell is the combination: 12 floors instead of 96), as
+    // `Mesh::cell_at` computes it for the point `x + p r`.
+    let (lo, h, n) = (mesh.lo(), mesh.h(), mesh.n());
+    let mut at = [[None::<isize>; 4]; 3];
+    for a in 0..3 {
+        for (k, &o) in OFFSETS.iter().enumerate() {
+            let f = ((x[a] + o * r - lo[a]) / h[a]).floor();
+            if f >= 0.0 && f < n[a] as f64 {
+                at[a][k] = Some(f as isize);
             }
-            let start = out.len();
-            let mut moved = 0.0;
-            for ix in POINTS {
-                let cell = match (
-                    at[0][ix[0] as usize],
-                    at[1][ix[1] as usize],
-                    at[2][ix[2] as usize],
-                ) {
-                    (Some(i), Some(j), Some(k)) => Some(mesh.idx(i, j, k)),
-                    _ => None,
-                };
-                let c = cell.filter(|&c| !mesh.is_solid(c)).unwrap_or_else(|| {
-                    moved += 1.0 / 32.0;
-                    home
-                });
-                match out[start..].iter_mut().find(|e| e.0 == c as u32) {
-                    Some(e) => e.1 += 1.0 / 32.0,
-                    None => out.push((c as u32, 1.0 / 32.0)),
-                }
-            }
-            Some(moved)
         }
     }
+    let start = out.len();
+    let mut moved = 0.0;
+    for ix in POINTS {
+        let cell = match (
+            at[0][ix[0] as usize],
+            at[1][ix[1] as usize],
+            at[2][ix[2] as usize],
+        ) {
+            (Some(i), Some(j), Some(k)) => Some(mesh.idx(i, j, k)),
+            _ => None,
+        };
+        let c = cell.filter(|&c| !mesh.is_solid(c)).unwrap_or_else(|| {
+            moved += 1.0 / 32.0;
+            home
+        });
+        match out[start..].iter_mut().find(|e| e.0 == c as u32) {
+            Some(e) => e.1 += 1.0 / 32.0,
+            None => out.push((c as u32, 1.0 / 32.0)),
+        }
+    }
+    moved
+}
+
+/// The cells of one split of the lattice along each axis: `bins[..len]`
+/// as (bin, points), bin bit `a` set for the upper of the two cells along
+/// axis `a`, in the order the points of [`POINTS`] first reach them.
+#[derive(Clone, Copy)]
+struct Split {
+    len: u8,
+    bins: [(u8, u8); 8],
+}
+
+/// [`Split`] for each split `[sx - 1][sy - 1][sz - 1]`: along axis `a`
+/// the offsets with index below `s_a` in the lower cell (4: all of them).
+const SPLITS: [[[Split; 4]; 4]; 4] = split_tables();
+
+const fn split_tables() -> [[[Split; 4]; 4]; 4] {
+    let empty = Split {
+        len: 0,
+        bins: [(0, 0); 8],
+    };
+    let mut out = [[[empty; 4]; 4]; 4];
+    let mut s = 0;
+    while s < 64 {
+        let sp = [s % 4 + 1, (s / 4) % 4 + 1, s / 16 + 1];
+        let mut t = empty;
+        let mut p = 0;
+        while p < 32 {
+            let ix = POINTS[p];
+            let mut bin = 0u8;
+            let mut a = 0;
+            while a < 3 {
+                if ix[a] as usize >= sp[a] {
+                    bin |= 1 << a;
+                }
+                a += 1;
+            }
+            let mut k = 0;
+            while k < t.len as usize && t.bins[k].0 != bin {
+                k += 1;
+            }
+            if k == t.len as usize {
+                t.bins[k] = (bin, 1);
+                t.len += 1;
+            } else {
+                t.bins[k].1 += 1;
+            }
+            p += 1;
+        }
+        out[sp[0] - 1][sp[1] - 1][sp[2] - 1] = t;
+        s += 1;
+    }
+    out
 }
 
 /// The open cell a particle at `x` belongs to: the cell of its centre, or,
@@ -234,7 +356,7 @@ pub(crate) fn compute(
     // Each particle's cells in parallel, in blocks that keep the flat
     // list's order; then the volumes summed into the cells in particle
     // order (the same sums, in the same order, for any thread count).
-    const BLOCK: usize = 1024;
+    const BLOCK: usize = 256;
     let blocks: Vec<Result<Block, usize>> = positions
         .par_chunks(BLOCK)
         .zip(radii.par_chunks(BLOCK))
@@ -336,15 +458,20 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(256))]
 
-        /// The per-axis lookup gives the cells, weights and order of the
-        /// point-by-point rule exactly, anywhere (inside, across faces and
-        /// edges, partly outside the mesh, cells down to 0.6 radii).
+        /// The per-axis lookup and the table of splits give the cells,
+        /// weights and order of the point-by-point rule exactly, anywhere
+        /// (inside, across faces and edges, partly outside the mesh, over
+        /// blocked cells, cells from 0.6 to 12 radii: both paths).
         #[test]
         fn divided_cells_match_the_point_by_point_rule(
             x in -0.002..0.026f64, y in -0.002..0.026f64, z in -0.002..0.050f64,
-            r in 0.5e-3..5e-3f64,
+            r in 0.5e-3..5e-3f64, blocked in proptest::bool::ANY,
         ) {
-            let mesh = Mesh::new(Vector3::zeros(), Vector3::new(0.024, 0.024, 0.048), [4, 4, 8]).unwrap();
+            let mut mesh = Mesh::new(Vector3::zeros(), Vector3::new(0.024, 0.024, 0.048), [4, 4, 8]).unwrap();
+            if blocked {
+                // A stair-step: the corner column and a cell inside.
+                mesh.block(|c| (c.x > 0.018 && c.y > 0.012) || (c.x < 0.012 && c.x > 0.006 && c.z > 0.03 && c.z < 0.036));
+            }
             let p = Vector3::new(x, y, z);
             let (mut a, mut b) = (Vec::new(), Vec::new());
             let fa = particle_cells(VoidFraction::Divided, &mesh, &p, r, &mut a);

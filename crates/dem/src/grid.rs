@@ -57,9 +57,10 @@ impl CellGrid {
 
     #[inline]
     fn coords(&self, p: &Vector3<f64>) -> [usize; 3] {
-        [0, 1, 2].map(|k| {
-            (((p[k] - self.lo[k]) / self.cell).floor().max(0.0) as usize).min(self.dims[k] - 1)
-        })
+        // The truncating cast of the clamped quotient is the floor's (below
+        // zero and NaN both give 0), without a libm call.
+        [0, 1, 2]
+            .map(|k| (((p[k] - self.lo[k]) / self.cell).max(0.0) as usize).min(self.dims[k] - 1))
     }
 
     /// The linear index of the cell holding `p` (x fastest), clamped to

@@ -121,6 +121,16 @@ impl Mesh {
             (c / self.stride[2]) as isize - g,
         ]
     }
+    /// Cell coordinate `a` of an array index (one of [`Mesh::coords`]).
+    #[inline]
+    pub fn coord(&self, c: usize, a: usize) -> isize {
+        let g = GHOST as isize;
+        match a {
+            0 => (c % self.dims[0]) as isize - g,
+            1 => ((c / self.dims[0]) % self.dims[1]) as isize - g,
+            _ => (c / self.stride[2]) as isize - g,
+        }
+    }
     /// Whether the coordinates are of an interior cell.
     #[inline]
     pub fn interior(&self, x: [isize; 3]) -> bool {
@@ -138,11 +148,14 @@ impl Mesh {
     pub fn cell_at(&self, p: &Vector3<f64>) -> Option<usize> {
         let mut x = [0isize; 3];
         for a in 0..3 {
-            let f = ((p[a] - self.lo[a]) / self.h[a]).floor();
-            if !(f >= 0.0 && f < self.n[a] as f64) {
+            // floor(q) is in [0, n) exactly when q is (n an integer; NaN
+            // fails both), and there the truncating cast is the floor: no
+            // libm call on the baseline x86-64 target.
+            let q = (p[a] - self.lo[a]) / self.h[a];
+            if !(q >= 0.0 && q < self.n[a] as f64) {
                 return None;
             }
-            x[a] = f as isize;
+            x[a] = q as isize;
         }
         Some(self.idx(x[0], x[1], x[2]))
     }

@@ -28,10 +28,6 @@ impl Coupling {
         )?;
         self.timing.void_fraction_s += tv.elapsed().as_secs_f64();
         let len = self.gas.mesh().len();
-        for snk in &mut self.sink {
-            snk.clear();
-            snk.resize(len, 0.0);
-        }
         let mut particle_impulse = Vector3::zeros();
         for i in 0..p.len() {
             particle_impulse += self.impulse[i];
@@ -40,6 +36,10 @@ impl Coupling {
         let vc = self.gas.mesh().cell_volume();
         let t = self.gas.config().dt;
         if cfg.implicit_drag {
+            for snk in &mut self.sink {
+                snk.clear();
+                snk.resize(len, 0.0);
+            }
             // -sum c_i (u - v_i) per cell: K = sum c_i / V implicit, sum
             // c_i v_i / V explicit (c_i the particle's exchange coefficient
             // at the start, v_i its mean velocity over the interval).
@@ -68,21 +68,26 @@ impl Coupling {
                 src.copy_from_slice(snk);
             }
         } else {
+            // The impulses summed into the source arrays themselves, then
+            // scaled in place (the same operations as summing apart and
+            // scaling into them).
+            let src = &mut self.gas.source;
+            src.par_iter_mut().for_each(|s| {
+                s.resize(len, 0.0);
+                s.par_iter_mut().for_each(|v| *v = 0.0);
+            });
             for i in 0..p.len() {
                 let imp = self.impulse[i];
                 for &(c, f) in &self.weights[self.offsets[i] as usize..self.offsets[i + 1] as usize]
                 {
                     for a in 0..3 {
-                        self.sink[a][c as usize] -= f * imp[a];
+                        src[a][c as usize] -= f * imp[a];
                     }
                 }
             }
             let scale = 1.0 / (vc * t);
-            for (src, snk) in self.gas.source.iter_mut().zip(&self.sink) {
-                for (s, v) in src.iter_mut().zip(snk) {
-                    *s = v * scale;
-                }
-            }
+            src.par_iter_mut()
+                .for_each(|s| s.par_iter_mut().for_each(|v| *v *= scale));
         }
         self.gas.set_eps_next(&self.field.eps)?;
         self.timing.coupling_s += t3.elapsed().as_secs_f64();

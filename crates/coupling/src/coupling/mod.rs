@@ -295,9 +295,15 @@ impl Coupling {
     /// steps, as the granulator's spray zone does, calls them itself).
     pub fn step(&mut self) -> Result<IntervalReport, CouplingError> {
         self.begin_interval();
-        for _ in 0..self.cfg.interval {
-            self.gas_forces()?;
-            self.dem_step()?;
+        if self.forces_each_step() {
+            for _ in 0..self.cfg.interval {
+                self.gas_forces()?;
+                self.dem_step()?;
+            }
+        } else {
+            // Frozen drag: the engine applies the gas force itself, so the
+            // interval's steps run at once (the same bits).
+            self.dem_run(self.cfg.interval)?;
         }
         self.end_interval()?;
         self.gas_step()
