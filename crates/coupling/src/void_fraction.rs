@@ -165,7 +165,9 @@ fn divided_two_per_axis(mesh: &Mesh, x: &Vector3<f64>, r: f64, out: &mut Vec<(u3
             return false;
         }
         let f = [q[0] as usize, q[1] as usize, q[2] as usize, q[3] as usize];
-        if f[3] - f[0] > 1 {
+        // (A radius below zero would reverse the order: then only the
+        // case of one cell passes, where order does not matter.)
+        if !(f[0] <= f[3] && f[3] - f[0] <= 1) {
             return false;
         }
         low[a] = f[0] as isize;
