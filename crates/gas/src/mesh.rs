@@ -114,15 +114,10 @@ impl Mesh {
     /// Cell coordinates of an array index.
     #[inline]
     pub fn coords(&self, c: usize) -> [isize; 3] {
-        let g = GHOST as isize;
-        [
-            (c % self.dims[0]) as isize - g,
-            ((c / self.dims[0]) % self.dims[1]) as isize - g,
-            (c / self.stride[2]) as isize - g,
-        ]
+        [self.coord(c, 0), self.coord(c, 1), self.coord(c, 2)]
     }
     /// Cell coordinate `a` of an array index (one of [`Mesh::coords`]).
-    #[inline]
+    #[inline(always)]
     pub fn coord(&self, c: usize, a: usize) -> isize {
         let g = GHOST as isize;
         match a {
