@@ -8,8 +8,7 @@
 //! its output (`book/src/measured/`).
 //!
 //! `SWEEPS` is the red-black sweeps before and after each coarse correction
-//! (the solver's default is 2), each optionally with the transfer between
-//! levels, `2:trilinear` (the default) or `2:constant`, `TOL` the relative tolerance of the CG
+//! (the solver's default is 2), `TOL` the relative tolerance of the CG
 //! (the scenes' default is 1e-6, 1e-8 until 2026-12-17); both may be comma-separated lists, and
 //! every combination with every `D` is run. The last column is the largest difference
 //! of the gas velocity on the faces from the first row's, over the first
@@ -21,7 +20,6 @@
 use std::path::Path;
 
 use granflow::{Scene, checkpoint};
-use granflow_gas::Prolongation;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Inside a pool, as `granflow run` steps a scene: the parallel passes
@@ -43,22 +41,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .get(4)
         .ok_or(usage)?
         .split(',')
-        .map(|s| {
-            let (count, transfer) = s.split_once(':').unwrap_or((s, "trilinear"));
-            let transfer = match transfer {
-                "trilinear" => Prolongation::Trilinear,
-                "constant" => Prolongation::Constant,
-                other => {
-                    return Err(format!(
-                        "transfer {other:?}: expected trilinear or constant"
-                    ));
-                }
-            };
-            let count = count
-                .parse::<usize>()
-                .map_err(|e| format!("sweeps {count:?}: {e}"))?;
-            Ok((count, transfer))
-        })
+        .map(|s| s.parse::<usize>())
         .collect::<Result<Vec<_>, _>>()?;
     let tolerances = args
         .get(5)
@@ -75,9 +58,9 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .collect::<Result<Vec<_>, _>>()?;
     let bytes = std::fs::read(ckpt)?;
     println!(
-        "| sweeps | transfer | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
+        "| sweeps | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
     );
-    println!("|---:|---|---:|---:|---|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|");
     let mut reference: Option<[Vec<f64>; 3]> = None;
     let mut settings = Vec::new();
     for &sweeps in &sweep_counts {
@@ -91,8 +74,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let (mut sim, _) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
         let gas = sim.engine.gas_mut().ok_or("the scene has no gas")?;
         gas.pressure_solver_mut().direct_cells = d;
-        gas.pressure_solver_mut().sweeps = sweeps.0;
-        gas.pressure_solver_mut().prolongation = sweeps.1;
+        gas.pressure_solver_mut().sweeps = sweeps;
         gas.pressure_solver_mut().tolerance = tol;
         let before = gas.timing();
         let steps0 = gas.steps();
@@ -115,9 +97,8 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let levels: Vec<String> = solver.level_cells().iter().map(|c| c.to_string()).collect();
         let n = steps as f64;
         println!(
-            "| {} | {:?} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
-            sweeps.0,
-            sweeps.1,
+            "| {} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
+            sweeps,
             tol,
             d,
             levels.join(" / "),

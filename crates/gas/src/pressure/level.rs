@@ -244,7 +244,7 @@ impl Level {
     /// `k`) into `y` (the row's length): [`RowView`] on the interior cells
     /// of an interior row, [`Level::row`] elsewhere.
     #[inline(always)]
-    pub(super) fn row_values(
+    fn row_values(
         &self,
         p: &[f64],
         base: usize,

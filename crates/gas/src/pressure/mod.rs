@@ -20,24 +20,7 @@ use rayon::prelude::*;
 use crate::coarse::CoarseFactor;
 
 mod level;
-mod transfer;
 pub use level::Level;
-use transfer::Transfer;
-
-/// How the V-cycle moves corrections between levels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Prolongation {
-    /// Each fine cell takes its coarse cell's correction; the residual is
-    /// summed over the fine cells (orders 1 + 1).
-    #[default]
-    Constant,
-    /// Trilinear interpolation between the coarse cells' centres, the
-    /// residual restricted by its transpose (`transfer.rs`). Measured
-    /// on the full Wurster at 5.5 s (10 gas steps, 2 sweeps, 1e-6): 15.8
-    /// CG iterations a step against the constant one's 14.9, and a slower
-    /// solve; not the default.
-    Trilinear,
-}
 
 /// The default [`PressureSolver::direct_cells`].
 pub const DIRECT_CELLS: usize = 64;
@@ -135,8 +118,6 @@ pub struct SolveReport {
 #[derive(Debug, Clone)]
 pub struct PressureSolver {
     levels: Vec<Level>,
-    /// The trilinear transfers, one per level but the coarsest.
-    transfers: Vec<Transfer>,
     coarse: Option<CoarseFactor>,
     work: Vec<[Vec<f64>; 3]>,
     r: Vec<f64>,
@@ -147,8 +128,6 @@ pub struct PressureSolver {
     parts: Vec<f64>,
     /// The preconditioner.
     pub preconditioner: Preconditioner,
-    /// The multigrid's transfers between levels.
-    pub prolongation: Prolongation,
     /// Relative tolerance on the residual norm.
     pub tolerance: f64,
     /// Absolute tolerance on the RMS residual (units of b).
@@ -169,7 +148,6 @@ impl PressureSolver {
     pub fn new(fine: Level) -> Self {
         let mut s = Self {
             levels: vec![fine],
-            transfers: Vec::new(),
             coarse: None,
             work: Vec::new(),
             r: Vec::new(),
@@ -178,7 +156,6 @@ impl PressureSolver {
             q: Vec::new(),
             parts: Vec::new(),
             preconditioner: Preconditioner::Multigrid,
-            prolongation: Prolongation::default(),
             tolerance: 1e-8,
             absolute_tolerance: 0.0,
             max_iterations: 500,
@@ -218,12 +195,6 @@ impl PressureSolver {
             depth += 1;
         }
         self.levels.truncate(depth);
-        // Kept for either choice, so that a change of `prolongation`
-        // between solves needs no rebuild.
-        self.transfers.resize_with(depth - 1, Transfer::default);
-        for (t, pair) in self.transfers.iter_mut().zip(self.levels.windows(2)) {
-            t.update(&pair[0], &pair[1]);
-        }
         let previous = self.coarse.take();
         self.coarse = CoarseFactor::new(self.levels.last().expect("a level"), previous);
         let sizes_held = self.work.len() == self.levels.len()
@@ -289,23 +260,12 @@ impl PressureSolver {
             lv.colour_sweep(x, b, tmp, 1);
         }
         let coarse = &self.levels[level + 1];
-        match self.prolongation {
-            Prolongation::Constant => lv.restrict_residual(x, b, coarse, &mut right[0][1]),
-            Prolongation::Trilinear => {
-                self.transfers[level].restrict_residual(lv, [x, b], coarse, tmp, &mut right[0][1])
-            }
-        }
+        lv.restrict_residual(x, b, coarse, &mut right[0][1]);
         self.vcycle(level + 1);
         let (left, right) = self.work.split_at_mut(level + 1);
         let [x, b, tmp] = &mut left[level];
         let lv = &self.levels[level];
-        let coarse = &self.levels[level + 1];
-        match self.prolongation {
-            Prolongation::Constant => lv.prolong_add(&right[0][0], coarse, x),
-            Prolongation::Trilinear => {
-                self.transfers[level].prolong_add(lv, &right[0][0], coarse, x);
-            }
-        }
+        lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
         for _ in 0..self.sweeps {
             lv.colour_sweep(x, b, tmp, 1);
             lv.colour_sweep(x, b, tmp, 0);
