@@ -8,7 +8,8 @@
 //! its output (`book/src/measured/`).
 //!
 //! `SWEEPS` is the red-black sweeps before and after each coarse correction
-//! (the solver's default is 2), `TOL` the relative tolerance of the CG
+//! (the solver's default is 2), each optionally with the smoother's
+//! over-relaxation factor, `2:1.25` (1 by default, Gauss-Seidel), `TOL` the relative tolerance of the CG
 //! (the scenes' default is 1e-6, 1e-8 until 2026-12-17); both may be comma-separated lists, and
 //! every combination with every `D` is run. The last column is the largest difference
 //! of the gas velocity on the faces from the first row's, over the first
@@ -41,7 +42,16 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .get(4)
         .ok_or(usage)?
         .split(',')
-        .map(|s| s.parse::<usize>())
+        .map(|s| {
+            let (count, omega) = s.split_once(':').unwrap_or((s, "1"));
+            let count = count
+                .parse::<usize>()
+                .map_err(|e| format!("sweeps {count:?}: {e}"))?;
+            let omega = omega
+                .parse::<f64>()
+                .map_err(|e| format!("relaxation {omega:?}: {e}"))?;
+            Ok::<_, String>((count, omega))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let tolerances = args
         .get(5)
@@ -58,9 +68,9 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .collect::<Result<Vec<_>, _>>()?;
     let bytes = std::fs::read(ckpt)?;
     println!(
-        "| sweeps | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
+        "| sweeps | relaxation | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
     );
-    println!("|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|");
     let mut reference: Option<[Vec<f64>; 3]> = None;
     let mut settings = Vec::new();
     for &sweeps in &sweep_counts {
@@ -74,7 +84,8 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let (mut sim, _) = checkpoint::fork_from_bytes(&bytes, scene.clone(), ckpt)?;
         let gas = sim.engine.gas_mut().ok_or("the scene has no gas")?;
         gas.pressure_solver_mut().direct_cells = d;
-        gas.pressure_solver_mut().sweeps = sweeps;
+        gas.pressure_solver_mut().sweeps = sweeps.0;
+        gas.pressure_solver_mut().relaxation = sweeps.1;
         gas.pressure_solver_mut().tolerance = tol;
         let before = gas.timing();
         let steps0 = gas.steps();
@@ -97,8 +108,9 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let levels: Vec<String> = solver.level_cells().iter().map(|c| c.to_string()).collect();
         let n = steps as f64;
         println!(
-            "| {} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
-            sweeps,
+            "| {} | {} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
+            sweeps.0,
+            sweeps.1,
             tol,
             d,
             levels.join(" / "),

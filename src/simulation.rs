@@ -470,6 +470,7 @@ impl Simulation {
         g.max_substeps = self.scene.gas.max_substeps;
         g.pressure_tolerance = self.scene.gas.pressure_tolerance;
         g.divergence_tolerance = self.scene.gas.divergence_tolerance;
+        g.pressure_relaxation = self.scene.gas.pressure_relaxation;
         Ok(g)
     }
 

@@ -168,6 +168,10 @@ fn bad_scenes_name_the_key() {
             "apparatus.distributor.zone[1].outer_radius",
         ),
         (with("[gas]", "[gas]\nflow_rate = 1.0"), "gas.flow_rate"),
+        (
+            with("[gas]", "[gas]\npressure_relaxation = 2.0"),
+            "gas.pressure_relaxation",
+        ),
     ];
     for (text, key) in cases {
         let e = err(&text);

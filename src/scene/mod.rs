@@ -249,6 +249,11 @@ pub struct GasSection {
     /// Absolute tolerance of the pressure solve (RMS continuity, 1/s).
     #[serde(default = "d_dtol")]
     pub divergence_tolerance: f64,
+    /// Over-relaxation factor of the pressure multigrid's smoother, in
+    /// (0, 2) (default 1, Gauss-Seidel; the full Wurster takes 1.25,
+    /// measured in the gas chapter).
+    #[serde(default = "d_prelax")]
+    pub pressure_relaxation: f64,
     /// The inlet velocities ramp linearly from zero over this time (s).
     #[serde(default = "d_ramp")]
     pub ramp_time: f64,
@@ -272,6 +277,7 @@ impl Default for GasSection {
             max_substeps: d_substeps(),
             pressure_tolerance: d_ptol(),
             divergence_tolerance: d_dtol(),
+            pressure_relaxation: d_prelax(),
             ramp_time: d_ramp(),
         }
     }
@@ -671,6 +677,9 @@ fn d_substeps() -> u32 {
 /// chapters).
 fn d_ptol() -> f64 {
     1e-6
+}
+fn d_prelax() -> f64 {
+    1.0
 }
 fn d_dtol() -> f64 {
     1e-9

@@ -201,6 +201,14 @@ impl Scene {
             ));
         }
         above("gas.pressure_tolerance", g.pressure_tolerance, 0.0, 0.1, "")?;
+        // Above 2 the smoother diverges; 2 itself is its edge.
+        if !(g.pressure_relaxation > 0.0 && g.pressure_relaxation < 2.0) {
+            return Err(SceneError::value(
+                "gas.pressure_relaxation",
+                g.pressure_relaxation,
+                "expected a value in (0, 2)",
+            ));
+        }
         above(
             "gas.divergence_tolerance",
             g.divergence_tolerance,

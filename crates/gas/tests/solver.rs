@@ -28,6 +28,7 @@ fn cfg(dt: f64) -> GasConfig {
     GasConfig {
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-12,
+        pressure_relaxation: 1.0,
         ..GasConfig::air_75c(dt)
     }
 }
@@ -49,6 +50,19 @@ fn bad_input_is_a_typed_error() {
             ..
         })
     ));
+    // The smoother diverges from an over-relaxation of 2 on, and does
+    // nothing at 0.
+    for omega in [0.0, 2.0, f64::NAN] {
+        let mut c = cfg(1e-4);
+        c.pressure_relaxation = omega;
+        assert!(matches!(
+            Gas::new(mesh.clone(), bc.clone(), c),
+            Err(GasError::InvalidParameter {
+                name: "pressure_relaxation",
+                ..
+            })
+        ));
+    }
     let mut c = cfg(1e-4);
     c.density = 0.0;
     assert!(Gas::new(mesh.clone(), bc.clone(), c).is_err());

@@ -82,6 +82,7 @@ fn air(dt: f64) -> GasConfig {
         gravity: Vector3::new(0.0, 0.0, -9.81),
         pressure_tolerance: 1e-10,
         divergence_tolerance: 1e-12,
+        pressure_relaxation: 1.0,
         ..GasConfig::air_75c(dt)
     }
 }

@@ -87,6 +87,7 @@ fn slab_config(density: f64, viscosity: f64, dt: f64) -> GasConfig {
         max_cfl: 0.8,
         pressure_tolerance: 1e-10,
         divergence_tolerance: 1e-12,
+        pressure_relaxation: 1.0,
         max_substeps: 1,
     }
 }
@@ -231,6 +232,7 @@ fn air(dt: f64) -> GasConfig {
     GasConfig {
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-13,
+        pressure_relaxation: 1.0,
         ..GasConfig::air_75c(dt)
     }
 }

@@ -145,6 +145,7 @@ fn bed(n: usize, length: f64, superficial: f64, dt_max: f64, scalars: &[(f64, f6
     let mut cfg = GasConfig {
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-13,
+        pressure_relaxation: 1.0,
         ..GasConfig::air_75c(steps_per)
     };
     cfg.viscosity = 1e-9;

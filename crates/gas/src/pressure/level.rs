@@ -71,6 +71,14 @@ impl<'a> RowView<'a> {
     }
 }
 
+/// A smoothed cell's new value from its old one `p` and its Gauss-Seidel
+/// value `gs`: `p + w (gs - p)`, or `gs` itself where `GS` (`w = 1`: the
+/// same bits as before the factor existed, not `p + (gs - p)`).
+#[inline(always)]
+fn relaxed<const GS: bool>(p: f64, gs: f64, w: f64) -> f64 {
+    if GS { gs } else { p + w * (gs - p) }
+}
+
 /// The cells per axis and the periodic axes of a level: its neighbours'
 /// indices, apart from the link arrays (so that a pass may read them while
 /// it writes the level's other arrays).
@@ -333,8 +341,34 @@ impl Level {
     }
 
     /// One Gauss-Seidel pass over the cells of one colour (`(i+j+k) % 2`),
-    /// computed from the present values into `tmp` and copied back.
-    pub(super) fn colour_sweep(&self, p: &mut [f64], b: &[f64], tmp: &mut [f64], colour: usize) {
+    /// over-relaxed by `w` (see [`relaxed`]), computed from the present
+    /// values into `tmp` and copied back.
+    pub(super) fn colour_sweep(
+        &self,
+        p: &mut [f64],
+        b: &[f64],
+        tmp: &mut [f64],
+        colour: usize,
+        w: f64,
+    ) {
+        // The choice made once a pass, not once a cell.
+        if w == 1.0 {
+            self.colour_sweep_as::<true>(p, b, tmp, colour, w);
+        } else {
+            self.colour_sweep_as::<false>(p, b, tmp, colour, w);
+        }
+    }
+
+    /// [`Level::colour_sweep`] with Gauss-Seidel's update (`GS`) or the
+    /// over-relaxed one.
+    fn colour_sweep_as<const GS: bool>(
+        &self,
+        p: &mut [f64],
+        b: &[f64],
+        tmp: &mut [f64],
+        colour: usize,
+        w: f64,
+    ) {
         let plane = self.plane();
         let n = self.n;
         // The cells of one colour read only cells of the other: all of them
@@ -350,7 +384,9 @@ impl Level {
                     // p_c = (b + sum G p_nb) / diag
                     let update = |c: usize, i: usize, j: usize| {
                         if self.active[c] {
-                            (b[c] + self.neighbour_sum(p_ro, c, [i, j, k])) * self.inv_diag[c]
+                            let gs =
+                                (b[c] + self.neighbour_sum(p_ro, c, [i, j, k])) * self.inv_diag[c];
+                            relaxed::<GS>(p_ro[c], gs, w)
                         } else {
                             p_ro[c]
                         }
@@ -379,7 +415,7 @@ impl Level {
                         let mut i = 2 - first;
                         while i + 1 < len {
                             tr[i] = if act[i] {
-                                (br[i] + v.neighbour_sum(i)) * inv[i]
+                                relaxed::<GS>(v.p[i], (br[i] + v.neighbour_sum(i)) * inv[i], w)
                             } else {
                                 v.p[i]
                             };
@@ -589,6 +625,7 @@ mod tests {
             periodic in proptest::array::uniform3(any::<bool>()),
             seed in any::<u64>(),
             colour in 0usize..2,
+            w in prop_oneof![Just(1.0), 0.5f64..1.9],
         ) {
             let n = [n0, n1, n2];
             let lv = random_level(n, periodic, seed);
@@ -611,7 +648,7 @@ mod tests {
             }
             let mut swept = p.clone();
             let mut tmp = vec![0.0; len];
-            lv.colour_sweep(&mut swept, &b, &mut tmp, colour);
+            lv.colour_sweep(&mut swept, &b, &mut tmp, colour, w);
             for c in 0..len {
                 let x = [c % n[0], (c / n[0]) % n[1], c / (n[0] * n[1])];
                 let (want, scale) = if (x[0] + x[1] + x[2]) % 2 != colour || !lv.active[c] {
@@ -620,7 +657,10 @@ mod tests {
                     let (s, m) = links(&lv, c).iter().fold((b[c], b[c].abs()), |(s, m), &(u, g)| {
                         (s + g * p[u], m + (g * p[u]).abs())
                     });
-                    (s / lv.diag[c], m / lv.diag[c])
+                    // Over-relaxed: p + w (gs - p); the scale bounds each
+                    // term's magnitude.
+                    let gs = s / lv.diag[c];
+                    (p[c] + w * (gs - p[c]), p[c].abs() + w * (m / lv.diag[c] + p[c].abs()))
                 };
                 prop_assert!((swept[c] - want).abs() <= 1e-13 * scale, "sweep at {}: {} against {}", c, swept[c], want);
             }

@@ -137,6 +137,13 @@ pub struct PressureSolver {
     /// Red-black Gauss-Seidel sweeps before and after the coarse
     /// correction on each level of the V-cycle.
     pub sweeps: usize,
+    /// The sweeps' over-relaxation factor `omega` in (0, 2): each cell
+    /// goes to `p + omega (p_GS - p)`, with `p_GS` its Gauss-Seidel value
+    /// (1, the default, is Gauss-Seidel itself, with the same bits as
+    /// before the factor existed). The same factor before and after the
+    /// coarse correction, the sweeps' colours reversed after it, keeps
+    /// the V-cycle a symmetric preconditioner.
+    pub relaxation: f64,
     /// The hierarchy coarsens while a level has more cells than this; the
     /// coarsest level is solved exactly by a sparse Cholesky factor.
     /// Takes effect at the next [`PressureSolver::rebuild_hierarchy`].
@@ -160,6 +167,7 @@ impl PressureSolver {
             absolute_tolerance: 0.0,
             max_iterations: 500,
             sweeps: 2,
+            relaxation: 1.0,
             direct_cells: DIRECT_CELLS,
         };
         s.rebuild_hierarchy();
@@ -239,6 +247,7 @@ impl PressureSolver {
         let (left, right) = self.work.split_at_mut(level + 1);
         let [x, b, tmp] = &mut left[level];
         let lv = &self.levels[level];
+        let w = self.relaxation;
         x.iter_mut().for_each(|v| *v = 0.0);
         if last {
             if let Some(factor) = &mut self.coarse {
@@ -246,18 +255,18 @@ impl PressureSolver {
                 return;
             }
             for _ in 0..10 {
-                lv.colour_sweep(x, b, tmp, 0);
-                lv.colour_sweep(x, b, tmp, 1);
+                lv.colour_sweep(x, b, tmp, 0, w);
+                lv.colour_sweep(x, b, tmp, 1, w);
             }
             for _ in 0..10 {
-                lv.colour_sweep(x, b, tmp, 1);
-                lv.colour_sweep(x, b, tmp, 0);
+                lv.colour_sweep(x, b, tmp, 1, w);
+                lv.colour_sweep(x, b, tmp, 0, w);
             }
             return;
         }
         for _ in 0..self.sweeps {
-            lv.colour_sweep(x, b, tmp, 0);
-            lv.colour_sweep(x, b, tmp, 1);
+            lv.colour_sweep(x, b, tmp, 0, w);
+            lv.colour_sweep(x, b, tmp, 1, w);
         }
         let coarse = &self.levels[level + 1];
         lv.restrict_residual(x, b, coarse, &mut right[0][1]);
@@ -267,8 +276,8 @@ impl PressureSolver {
         let lv = &self.levels[level];
         lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
         for _ in 0..self.sweeps {
-            lv.colour_sweep(x, b, tmp, 1);
-            lv.colour_sweep(x, b, tmp, 0);
+            lv.colour_sweep(x, b, tmp, 1, w);
+            lv.colour_sweep(x, b, tmp, 0, w);
         }
     }
 

@@ -34,6 +34,9 @@ pub struct GasConfig {
     /// Absolute tolerance of the pressure solve, as an RMS continuity
     /// residual (1/s).
     pub divergence_tolerance: f64,
+    /// Over-relaxation factor `omega` of the multigrid's red-black
+    /// smoother (`p + omega (p_GS - p)`), in (0, 2); 1 is Gauss-Seidel.
+    pub pressure_relaxation: f64,
     /// Sub-steps a step may split into when the CFL or viscous number of
     /// `dt` is beyond its limit (eps interpolated linearly across them);
     /// 1: a checked step, an error beyond the limit.
@@ -53,6 +56,7 @@ impl GasConfig {
             max_cfl: 0.8,
             pressure_tolerance: 1e-9,
             divergence_tolerance: 1e-10,
+            pressure_relaxation: 1.0,
             max_substeps: 1,
         }
     }

@@ -227,6 +227,13 @@ impl Gas {
                 expected: "finite",
             });
         }
+        if !(cfg.pressure_relaxation > 0.0 && cfg.pressure_relaxation < 2.0) {
+            return Err(GasError::InvalidParameter {
+                name: "pressure_relaxation",
+                value: cfg.pressure_relaxation,
+                expected: "in (0, 2)",
+            });
+        }
         validate(&mesh, &bc)?;
         let len = mesh.len();
         let n = mesh.n();
@@ -238,6 +245,7 @@ impl Gas {
         }
         let mut solver = PressureSolver::new(level);
         solver.tolerance = cfg.pressure_tolerance;
+        solver.relaxation = cfg.pressure_relaxation;
         solver.absolute_tolerance = cfg.divergence_tolerance;
         let zeros = || vec![0.0; len];
         let mut gas = Self {
