@@ -50,7 +50,6 @@ pub mod damping;
 pub mod error;
 pub mod impact;
 pub mod kinematics;
-pub mod lanes;
 pub mod material;
 pub mod model;
 pub mod normal;

@@ -110,7 +110,7 @@ pub fn rotate_into_plane(v: Vector3<f64>, n: &Vector3<f64>) -> Vector3<f64> {
 
 /// The largest squared tilt sine for which [`rotate_into_plane`] rescales
 /// by its series (see there).
-pub(crate) const SERIES_TILT: f64 = 1e-4;
+const SERIES_TILT: f64 = 1e-4;
 
 #[cfg(test)]
 mod tests {

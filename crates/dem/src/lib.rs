@@ -52,8 +52,6 @@ pub mod grid;
 pub mod impact;
 pub mod particles;
 
-pub use engine::{
-    Dem, DemConfig, DemState, DemTiming, ForceSum, Leaving, PairKernel, Stats, WallHist,
-};
+pub use engine::{Dem, DemConfig, DemState, DemTiming, ForceSum, Leaving, Stats, WallHist};
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

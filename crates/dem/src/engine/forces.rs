@@ -6,7 +6,6 @@
 //! second half kick.
 
 use super::*;
-use granflow_contact::lanes::{HertzMindlinLanes, LANES, Lane3, LaneForces, SpherePairLanes};
 
 /// Candidate particles per parallel job of the wall pass.
 const WALL_RUN: usize = 256;
@@ -107,257 +106,6 @@ fn idle_apart(overlap: f64, dv: Vector3<f64>, spin: Vector3<f64>, dt: f64) -> bo
     overlap < 0.0 && 0.5 * dt * dt * speed2 * (1.0 + 1e-6) < overlap * overlap
 }
 
-/// The particle data the pair pass reads, and the pair constants.
-#[derive(Clone, Copy)]
-struct PairInputs<'a> {
-    x: &'a [Vector3<f64>],
-    /// The predicted velocities and angular velocities.
-    v: &'a [Vector3<f64>],
-    w: &'a [Vector3<f64>],
-    radius: &'a [f64],
-    mass: &'a [f64],
-    dt: f64,
-    /// E* and G* of a particle pair.
-    e: f64,
-    g: f64,
-}
-
-/// One run of the pair pass: its first pair's index, its pairs, and what
-/// it writes per pair (output, history, liveness), with its part of
-/// `acting`.
-struct PairRun<'a> {
-    base: usize,
-    pairs: &'a [(u32, u32)],
-    out: &'a mut [PairOut],
-    hist: &'a mut [ContactHistory],
-    live: &'a mut [bool],
-    idx: &'a mut [u32],
-}
-
-/// Whether this CPU runs AVX2 (detected once by the standard library).
-fn avx2_detected() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
-/// [`pair_run`] with the lanes compiled for AVX2 (four lanes an
-/// instruction): the same operations, so the same bits (IEEE-754 rounds
-/// each the same in any vector width, and Rust never fuses a multiply and
-/// an add).
-#[inline(always)]
-fn pair_run_wide<Near, Idle>(
-    run: PairRun,
-    inp: &PairInputs,
-    lanes: &HertzMindlinLanes,
-    near: &Near,
-    idle: &Idle,
-) -> (usize, usize)
-where
-    Near: Fn(usize, usize, &mut PairOut, &mut ContactHistory) -> (usize, bool),
-    Idle: Fn(usize, usize, f64) -> bool,
-{
-    #[cfg(target_arch = "x86_64")]
-    {
-        #[target_feature(enable = "avx2")]
-        fn avx2<Near, Idle>(
-            run: PairRun,
-            inp: &PairInputs,
-            lanes: &HertzMindlinLanes,
-            near: &Near,
-            idle: &Idle,
-        ) -> (usize, usize)
-        where
-            Near: Fn(usize, usize, &mut PairOut, &mut ContactHistory) -> (usize, bool),
-            Idle: Fn(usize, usize, f64) -> bool,
-        {
-            pair_run(run, inp, Some(lanes), near, idle)
-        }
-        // SAFETY: `pair_run_wide` is only called where `avx2_detected`
-        // said this CPU has AVX2, the one requirement of calling a
-        // function compiled with it enabled.
-        unsafe { avx2(run, inp, lanes, near, idle) }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        pair_run(run, inp, Some(lanes), near, idle)
-    }
-}
-
-/// Batches of the lane kernel gathered before any is evaluated.
-const LANE_GROUP: usize = 16;
-
-/// The lanes of the pairs `batch` (indices in the run's `pairs`) into `c`.
-#[inline(always)]
-fn gather(
-    c: &mut SpherePairLanes,
-    batch: &[u32],
-    pairs: &[(u32, u32)],
-    inp: &PairInputs,
-    hist: &[ContactHistory],
-) {
-    let (x, v, w, radius, mass) = (inp.x, inp.v, inp.w, inp.radius, inp.mass);
-    for (l, &m) in batch.iter().enumerate() {
-        let m = m as usize;
-        let (i, j) = (pairs[m].0 as usize, pairs[m].1 as usize);
-        let (d, dv) = (x[i] - x[j], v[i] - v[j]);
-        let spin = w[i] * radius[i] + w[j] * radius[j];
-        let h = &hist[m].tangential;
-        for k in 0..3 {
-            c.offset[k][l] = d[k];
-            c.velocity[k][l] = dv[k];
-            c.spin[k][l] = spin[k];
-            c.history[k][l] = h[k];
-        }
-        c.radius[0][l] = radius[i];
-        c.radius[1][l] = radius[j];
-        c.mass[0][l] = mass[i];
-        c.mass[1][l] = mass[j];
-    }
-}
-
-/// Whether the pair `(i, j)`, apart by `dist2` squared, is in reach: not
-/// apart by more than the half step the onset impulse looks ahead (a
-/// relative speed of up to 50 m/s), nor idle.
-#[inline(always)]
-fn in_reach<Idle: Fn(usize, usize, f64) -> bool>(
-    inp: &PairInputs,
-    i: usize,
-    j: usize,
-    idle: &Idle,
-) -> bool {
-    let ahead = inp.radius[i] + inp.radius[j] + 25.0 * inp.dt;
-    let dist2 = (inp.x[i] - inp.x[j]).norm_squared();
-    !(dist2 > ahead * ahead || idle(i, j, dist2))
-}
-
-/// One run of the pair pass. The far test inlined in the loop, and the
-/// contact evaluated only for pairs in reach (in a fluidized bed nearly
-/// every listed pair is apart: 721 of 62,016 in the full Wurster). A far
-/// pair's history and output are zeroed once, when it moves apart, and it
-/// is then marked not live: its 120 bytes are not written again while it
-/// stays apart (on the full Wurster's state at 1.22 s this pass took 0.58
-/// ms a step against 0.74).
-///
-/// With `lanes` (the paper's model), the pairs in reach are first listed,
-/// then evaluated [`LANES`] at a time by the lane kernel, a lane that does
-/// not touch by `near` (the scalar kernel, which gives the onset impulse);
-/// without, each by `near`. Either way each pair gets the scalar kernel's
-/// bits. The run's pairs that act (a non-zero output) are then written,
-/// ascending, into its part of `acting`. Returns the touching pairs and
-/// the acting ones.
-#[inline(always)]
-fn pair_run<Near, Idle>(
-    run: PairRun,
-    inp: &PairInputs,
-    lanes: Option<&HertzMindlinLanes>,
-    near: &Near,
-    idle: &Idle,
-) -> (usize, usize)
-where
-    Near: Fn(usize, usize, &mut PairOut, &mut ContactHistory) -> (usize, bool),
-    Idle: Fn(usize, usize, f64) -> bool,
-{
-    let PairRun {
-        base,
-        pairs: pr,
-        out,
-        hist,
-        live,
-        idx,
-    } = run;
-    let dt = inp.dt;
-    let len = out.len();
-    let zero = Vector3::zeros();
-    let apart = |m: usize, out: &mut [PairOut], hist: &mut [ContactHistory], live: &mut [bool]| {
-        if live[m] {
-            hist[m] = ContactHistory::default();
-            out[m] = (zero, zero, zero);
-            live[m] = false;
-        }
-    };
-    let Some(lk) = lanes else {
-        let (mut touching, mut na) = (0, 0);
-        for m in 0..len {
-            let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
-            if !in_reach(inp, i, j, idle) {
-                apart(m, out, hist, live);
-            } else {
-                let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
-                touching += touches;
-                live[m] = true;
-                // (The touching pairs act, and an approaching pair's
-                // onset impulse may. Written always, kept when it acts:
-                // no branch.)
-                idx[na] = (base + m) as u32;
-                na += usize::from(acts);
-            }
-        }
-        return (touching, na);
-    };
-    // The pairs in reach, by their index in the run.
-    let mut nn = 0;
-    for m in 0..len {
-        let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
-        if !in_reach(inp, i, j, idle) {
-            apart(m, out, hist, live);
-        } else {
-            live[m] = true;
-            idx[nn] = m as u32;
-            nn += 1;
-        }
-    }
-    let mut touching = 0;
-    // In groups of batches: all gathered, then all evaluated, then all
-    // written back, so that a batch's lanes are read well after they were
-    // stored one by one (read at once, they stalled on the stores).
-    for group in idx[..nn].chunks(LANES * LANE_GROUP) {
-        let mut batches = group.chunks_exact(LANES);
-        let nb = batches.len();
-        let mut c = [SpherePairLanes::default(); LANE_GROUP];
-        for (cb, batch) in c.iter_mut().zip(&mut batches) {
-            gather(cb, batch, pr, inp, hist);
-        }
-        let mut r = [LaneForces::default(); LANE_GROUP];
-        for (rb, cb) in r[..nb].iter_mut().zip(&c[..nb]) {
-            *rb = lk.evaluate(cb, inp.e, inp.g, dt);
-        }
-        for (rb, batch) in r[..nb].iter().zip(group.chunks_exact(LANES)) {
-            for (l, &m) in batch.iter().enumerate() {
-                let m = m as usize;
-                if rb.touching[l] {
-                    let v3 = |a: &Lane3| Vector3::new(a[0][l], a[1][l], a[2][l]);
-                    out[m] = (v3(&rb.force), v3(&rb.torque_a), v3(&rb.torque_b));
-                    hist[m].tangential = v3(&rb.history);
-                    touching += usize::from(rb.normal_force[l] > 0.0);
-                } else {
-                    let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
-                    touching += near(i, j, &mut out[m], &mut hist[m]).0;
-                }
-            }
-        }
-        for &m in batches.remainder() {
-            let m = m as usize;
-            let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
-            touching += near(i, j, &mut out[m], &mut hist[m]).0;
-        }
-    }
-    // The acting pairs, ascending (in place: never ahead of the reading).
-    let mut na = 0;
-    for k in 0..nn {
-        let m = idx[k] as usize;
-        let (f, ta, tb) = &out[m];
-        idx[na] = (base + m) as u32;
-        na += usize::from(*f != zero || *ta != zero || *tb != zero);
-    }
-    (touching, na)
-}
-
 impl Dem {
     /// The velocities predicted to the full step from the last force,
     /// `v + dt/2 F/m` (and `w`), which the contacts see. The step computes
@@ -443,26 +191,17 @@ impl KernelVisitor for Forces<'_> {
                 idle_apart(rsum - dist2.sqrt(), vp[i] - vp[j], spin, dt)
             }
         };
-        // In runs of pairs ([`pair_run`]), each with the lane kernel where
-        // the model has one (with AVX2 where the CPU has it) unless the
-        // engine is told otherwise ([`PairKernel`]). Each run also writes the indices of its pairs with a non-zero
+        // In runs of pairs, the far test inlined in the loop and the
+        // contact called only for pairs in reach (in a fluidized bed nearly
+        // every listed pair is apart: 721 of 62,016 in the full Wurster).
+        // A far pair's history and output are zeroed once, when it moves
+        // apart, and it is then marked not live: its 120 bytes are not
+        // written again while it stays apart (on the full Wurster's state
+        // at 1.22 s this pass took 0.58 ms a step against 0.74).
+        let (x, radius) = (&p.position, &p.radius);
+        // Each run also writes the indices of its pairs with a non-zero
         // output (that act) into its own part of `acting`, and their count,
         // for the sparse sum.
-        let inputs = PairInputs {
-            x: &p.position,
-            v: vp,
-            w: wp,
-            radius: &p.radius,
-            mass: &p.mass,
-            dt,
-            e: e_pp,
-            g: g_pp,
-        };
-        let lanes = match d.pair_kernel {
-            PairKernel::Scalar => None,
-            PairKernel::Auto | PairKernel::Lanes => d.model.lanes(),
-        };
-        let wide = d.pair_kernel == PairKernel::Auto && lanes.is_some() && avx2_detected();
         let (contacts, acting_total) = d
             .pair_out
             .par_chunks_mut(PAIR_RUN)
@@ -474,19 +213,36 @@ impl KernelVisitor for Forces<'_> {
             .map(|(c, ((((out, hist), live), idx), n_acting))| {
                 let base = c * PAIR_RUN;
                 let len = out.len();
-                let run = PairRun {
-                    base,
-                    pairs: &pairs[base..base + len],
-                    out,
-                    hist: &mut hist[..len],
-                    live: &mut live[..len],
-                    idx: &mut idx[..len],
-                };
-                let (touching, na) = match lanes {
-                    None => pair_run(run, &inputs, None, &near, &idle),
-                    Some(lk) if wide => pair_run_wide(run, &inputs, &lk, &near, &idle),
-                    Some(lk) => pair_run(run, &inputs, Some(&lk), &near, &idle),
-                };
+                let (pr, hist, live, idx) = (
+                    &pairs[base..base + len],
+                    &mut hist[..len],
+                    &mut live[..len],
+                    &mut idx[..len],
+                );
+                let (mut touching, mut na) = (0, 0);
+                for m in 0..len {
+                    let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
+                    // Fast path: apart by more than the half step the onset
+                    // impulse looks ahead (a relative speed of up to 50 m/s).
+                    let ahead = radius[i] + radius[j] + 25.0 * dt;
+                    let dist2 = (x[i] - x[j]).norm_squared();
+                    if dist2 > ahead * ahead || idle(i, j, dist2) {
+                        if live[m] {
+                            hist[m] = ContactHistory::default();
+                            out[m] = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+                            live[m] = false;
+                        }
+                    } else {
+                        let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
+                        touching += touches;
+                        live[m] = true;
+                        // (The touching pairs act, and an approaching
+                        // pair's onset impulse may. Written always, kept
+                        // when it acts: no branch.)
+                        idx[na] = (base + m) as u32;
+                        na += usize::from(acts);
+                    }
+                }
                 *n_acting = na as u32;
                 (touching, na)
             })

@@ -152,23 +152,6 @@ pub enum ForceSum {
     Sparse,
 }
 
-/// Which kernel the pair pass evaluates contacts with (see
-/// [`Dem::set_pair_kernel`]). Every choice gives the same bits: only the
-/// cost differs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum PairKernel {
-    /// The lane kernel where the model has one
-    /// ([`ContactModel::lanes`]), compiled for AVX2 where the CPU has
-    /// it; the scalar kernel otherwise.
-    #[default]
-    Auto,
-    /// The lane kernel where the model has one, in the baseline
-    /// instructions (no AVX2).
-    Lanes,
-    /// The scalar kernel, one pair at a time.
-    Scalar,
-}
-
 /// Wall time of the engine by pass (s), summed over the steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DemTiming {
@@ -231,8 +214,6 @@ pub struct Dem {
     run_acting: Vec<u32>,
     /// How the force sum is taken.
     force_sum: ForceSum,
-    /// Which kernel the pair pass takes.
-    pair_kernel: PairKernel,
     /// The last step's second half kick is still to be added (inside
     /// [`Dem::run`] only; see [`Dem::advance`]).
     kick_pending: bool,
@@ -339,7 +320,6 @@ impl Dem {
             acting: Vec::new(),
             run_acting: Vec::new(),
             force_sum: ForceSum::Auto,
-            pair_kernel: PairKernel::Auto,
             kick_pending: false,
             incidence_stale: true,
             inc_start: Vec::new(),
@@ -553,13 +533,6 @@ impl Dem {
     /// that they agree. [`ForceSum::Auto`] is the default.
     pub fn set_force_sum(&mut self, how: ForceSum) {
         self.force_sum = how;
-    }
-
-    /// Choose the pair pass's kernel ([`PairKernel`]): the same bits
-    /// either way, for comparing their costs and testing that they agree.
-    /// [`PairKernel::Auto`] is the default.
-    pub fn set_pair_kernel(&mut self, how: PairKernel) {
-        self.pair_kernel = how;
     }
 
     /// Switch the rotation on or off from the next step (off: the angular
