@@ -108,31 +108,23 @@ fn idle_apart(overlap: f64, dv: Vector3<f64>, spin: Vector3<f64>, dt: f64) -> bo
 
 impl Dem {
     /// The velocities predicted to the full step from the last force,
-    /// `v + dt/2 F/m` (and `w`), which the contacts see, with the rest of
-    /// what they read per particle ([`Reach`], [`Seen`]). The step
-    /// computes them in its first sweep; this pass serves the start and a
-    /// step whose particles were re-ordered.
+    /// `v + dt/2 F/m` (and `w`), which the contacts see. The step computes
+    /// them in its first sweep; this pass serves the start and a step whose
+    /// particles were re-ordered.
     pub(super) fn predict(&mut self) {
         let h = 0.5 * self.cfg.dt;
         let rotation = self.cfg.rotation;
         let p = &self.particles;
-        self.reach
+        self.v_pred
             .par_iter_mut()
-            .zip(self.seen.par_iter_mut())
+            .zip(self.w_pred.par_iter_mut())
             .enumerate()
-            .for_each(|(i, (reach, seen))| {
-                *reach = Reach {
-                    x: p.position[i],
-                    radius: p.radius[i],
-                };
-                *seen = Seen {
-                    v: p.velocity[i] + p.force[i] * (h / p.mass[i]),
-                    w: if rotation {
-                        p.omega[i] + p.torque[i] * (h / p.inertia[i])
-                    } else {
-                        p.omega[i]
-                    },
-                    mass: p.mass[i],
+            .for_each(|(i, (vp, wp))| {
+                *vp = p.velocity[i] + p.force[i] * (h / p.mass[i]);
+                *wp = if rotation {
+                    p.omega[i] + p.torque[i] * (h / p.inertia[i])
+                } else {
+                    p.omega[i]
                 };
             });
     }
@@ -160,15 +152,13 @@ impl KernelVisitor for Forces<'_> {
         let t0 = std::time::Instant::now();
         let dt = d.cfg.dt;
         let p = &d.particles;
-        let (reach, seen) = (&d.reach, &d.seen);
+        let (vp, wp) = (&d.v_pred, &d.w_pred);
         let (e_pw, g_pw) = (d.e_pw, d.g_pw);
-        // What the contacts see of particle `i` (its packed records: the
-        // same values as the particles' own arrays).
         let motion = |i: usize| SphereMotion {
-            position: reach[i].x,
-            velocity: seen[i].v,
-            omega: seen[i].w,
-            radius: reach[i].radius,
+            position: p.position[i],
+            velocity: vp[i],
+            omega: wp[i],
+            radius: p.radius[i],
         };
         // Pairs.
         let pairs = &d.pairs;
@@ -178,8 +168,8 @@ impl KernelVisitor for Forces<'_> {
         let near = |i: usize, j: usize, out: &mut PairOut, hist: &mut ContactHistory| {
             let cf = match ContactKinematics::sphere_sphere(&motion(i), &motion(j)) {
                 Some(kin) => {
-                    let (ri, rj) = (reach[i].radius, reach[j].radius);
-                    let props = pair_props(e_pp, g_pp, ri, rj, seen[i].mass, seen[j].mass);
+                    let props =
+                        pair_props(e_pp, g_pp, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
                     k.evaluate(&props, &kin, hist, dt)
                 }
                 None => ContactForce::default(),
@@ -195,12 +185,10 @@ impl KernelVisitor for Forces<'_> {
         // 47 ns each.
         // (Touching pairs, most of a dense bed's, skip the test.)
         let idle = |i: usize, j: usize, dist2: f64| {
-            let (ri, rj) = (reach[i].radius, reach[j].radius);
-            let rsum = ri + rj;
+            let rsum = p.radius[i] + p.radius[j];
             dist2 > rsum * rsum && {
-                let (a, b) = (&seen[i], &seen[j]);
-                let spin = a.w * ri + b.w * rj;
-                idle_apart(rsum - dist2.sqrt(), a.v - b.v, spin, dt)
+                let spin = wp[i] * p.radius[i] + wp[j] * p.radius[j];
+                idle_apart(rsum - dist2.sqrt(), vp[i] - vp[j], spin, dt)
             }
         };
         // In runs of pairs, the far test inlined in the loop and the
@@ -210,6 +198,7 @@ impl KernelVisitor for Forces<'_> {
         // apart, and it is then marked not live: its 120 bytes are not
         // written again while it stays apart (on the full Wurster's state
         // at 1.22 s this pass took 0.58 ms a step against 0.74).
+        let (x, radius) = (&p.position, &p.radius);
         // Each run also writes the indices of its pairs with a non-zero
         // output (that act) into its own part of `acting`, and their count,
         // for the sparse sum.
@@ -235,9 +224,8 @@ impl KernelVisitor for Forces<'_> {
                     let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
                     // Fast path: apart by more than the half step the onset
                     // impulse looks ahead (a relative speed of up to 50 m/s).
-                    let (a, b) = (&reach[i], &reach[j]);
-                    let ahead = a.radius + b.radius + 25.0 * dt;
-                    let dist2 = (a.x - b.x).norm_squared();
+                    let ahead = radius[i] + radius[j] + 25.0 * dt;
+                    let dist2 = (x[i] - x[j]).norm_squared();
                     if dist2 > ahead * ahead || idle(i, j, dist2) {
                         if live[m] {
                             hist[m] = ContactHistory::default();
@@ -285,7 +273,7 @@ impl KernelVisitor for Forces<'_> {
             // at most the particle's speed (the kernel's onset gives zero
             // otherwise): the touches beyond that (and 1 nm) would be
             // evaluated to nothing. Never beyond the look-ahead of 25 dt.
-            let ahead = (0.5 * dt * seen[i].v.norm() + 1e-9).min(25.0 * dt);
+            let ahead = (0.5 * dt * vp[i].norm() + 1e-9).min(25.0 * dt);
             let r = p.radius[i];
             let m = motion(i);
             let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
@@ -469,7 +457,7 @@ impl Dem {
         let (inc_start, inc, own_start) = (&self.inc_start, &self.inc, &self.own_start);
         let (pair_out, wall_out) = (&self.pair_out, &self.wall_out);
         let linear = self.linear_external;
-        let seen = &self.seen;
+        let vp = &self.v_pred;
         let pm = &mut self.particles;
         let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
         let (velocity, omega) = (&mut pm.velocity, &mut pm.omega);
@@ -502,13 +490,13 @@ impl Dem {
                     (&inc_start[base..=base + len], &own_start[base..=base + len]);
                 // (Read only with the linear external force on; a particle
                 // set built by hand may leave its damping empty otherwise.)
-                let (seen, damping) = if linear {
-                    (&seen[r.clone()], &damping[r])
+                let (vp, damping) = if linear {
+                    (&vp[r.clone()], &damping[r])
                 } else {
                     (&[][..], &[][..])
                 };
                 for k in 0..len {
-                    let lin = linear.then(|| (seen[k].v, damping[k], &mut vi[k]));
+                    let lin = linear.then(|| (vp[k], damping[k], &mut vi[k]));
                     let mut fs = force_before_pairs(g, mass[k], ef[k], wall_out[k].0, lin, dt);
                     let mut ts = et[k] + wall_out[k].1;
                     // In pair order: the pairs (j, i), j < i, come before the
@@ -555,7 +543,7 @@ impl Dem {
         let h = 0.5 * dt;
         let linear = self.linear_external;
         let wall_out = &self.wall_out;
-        let seen = &self.seen;
+        let vp = &self.v_pred;
         let pm = &mut self.particles;
         let (force, torque, vint) = (&mut pm.force, &mut pm.torque, &mut pm.velocity_integral);
         let (mass, ef, et, damping) = (
@@ -576,13 +564,13 @@ impl Dem {
                 let (t, vi) = (&mut t[..len], &mut vi[..len]);
                 let mass = &mass[r.clone()];
                 let (ef, et, wall_out) = (&ef[r.clone()], &et[r.clone()], &wall_out[r.clone()]);
-                let (seen, damping) = if linear {
-                    (&seen[r.clone()], &damping[r])
+                let (vp, damping) = if linear {
+                    (&vp[r.clone()], &damping[r])
                 } else {
                     (&[][..], &[][..])
                 };
                 for k in 0..len {
-                    let lin = linear.then(|| (seen[k].v, damping[k], &mut vi[k]));
+                    let lin = linear.then(|| (vp[k], damping[k], &mut vi[k]));
                     f[k] = force_before_pairs(g, mass[k], ef[k], wall_out[k].0, lin, dt);
                     t[k] = et[k] + wall_out[k].1;
                 }

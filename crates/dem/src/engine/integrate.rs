@@ -1,6 +1,5 @@
 //! The step's first sweep over the particles: the half kick, the drift,
-//! the velocity prediction (with what the contacts see of each particle,
-//! packed) and the rebuild and bounds criteria, fused.
+//! the velocity prediction and the rebuild and bounds criteria, fused.
 
 use super::*;
 
@@ -26,24 +25,22 @@ impl Dem {
         let (lo, hi) = (self.cfg.lo, self.cfg.hi);
         let p = &mut self.particles;
         let (x, v, w) = (&mut p.position, &mut p.velocity, &mut p.omega);
-        let (f, t, m, ii, radius) = (&p.force, &p.torque, &p.mass, &p.inertia, &p.radius);
+        let (f, t, m, ii) = (&p.force, &p.torque, &p.mass, &p.inertia);
         let x_build = &self.x_build;
         // In runs of particles, each array cut to the run first: no
         // bounds check per access (as in the force sum).
         x.par_chunks_mut(RUN)
             .zip(v.par_chunks_mut(RUN))
             .zip(w.par_chunks_mut(RUN))
-            .zip(self.reach.par_chunks_mut(RUN))
-            .zip(self.seen.par_chunks_mut(RUN))
+            .zip(self.v_pred.par_chunks_mut(RUN))
+            .zip(self.w_pred.par_chunks_mut(RUN))
             .enumerate()
-            .map(|(c, ((((x, v), w), reach), seen))| {
+            .map(|(c, ((((x, v), w), vp), wp))| {
                 let base = c * RUN;
                 let len = x.len();
                 let r = base..base + len;
-                let (v, w) = (&mut v[..len], &mut w[..len]);
-                let (reach, seen) = (&mut reach[..len], &mut seen[..len]);
+                let (v, w, vp, wp) = (&mut v[..len], &mut w[..len], &mut vp[..len], &mut wp[..len]);
                 let (f, t, m, ii) = (&f[r.clone()], &t[r.clone()], &m[r.clone()], &ii[r.clone()]);
-                let radius = &radius[r];
                 // (No list build yet, or a state whose build positions are
                 // missing: rebuild.)
                 let nb = x_build.len();
@@ -56,27 +53,18 @@ impl Dem {
                     }
                     v[k] += kick;
                     x[k] += v[k] * dt;
-                    let vp = v[k] + kick;
-                    let wp = if rotation {
+                    vp[k] = v[k] + kick;
+                    if rotation {
                         let spin = t[k] * (h / ii[k]);
                         if pending {
                             w[k] += spin;
                         }
                         w[k] += spin;
-                        w[k] + spin
+                        wp[k] = w[k] + spin;
                     } else {
-                        w[k]
-                    };
+                        wp[k] = w[k];
+                    }
                     let xk = x[k];
-                    reach[k] = Reach {
-                        x: xk,
-                        radius: radius[k],
-                    };
-                    seen[k] = Seen {
-                        v: vp,
-                        w: wp,
-                        mass: m[k],
-                    };
                     if let Some(b) = xb.get(k) {
                         moved |= (xk - b).norm_squared() > half_skin * half_skin;
                     }

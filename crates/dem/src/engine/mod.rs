@@ -132,28 +132,6 @@ pub struct Stats {
 }
 
 type PairOut = (Vector3<f64>, Vector3<f64>, Vector3<f64>);
-
-/// What the pair pass reads of a particle to test a pair's reach, its
-/// centre and radius, packed: one 32-byte record, in one cache line.
-#[derive(Debug, Clone, Copy, Default)]
-#[repr(C, align(32))]
-struct Reach {
-    x: Vector3<f64>,
-    radius: f64,
-}
-
-/// What a contact sees of a particle's motion, packed: the velocity and
-/// angular velocity predicted to the full step and the mass, in one
-/// 64-byte record, one cache line. With [`Reach`] a pair's particle is
-/// two lines, against five from the particles' own arrays: on the poured
-/// 10,000-particle bed the pair pass was limited by these reads.
-#[derive(Debug, Clone, Copy, Default)]
-#[repr(C, align(64))]
-struct Seen {
-    v: Vector3<f64>,
-    w: Vector3<f64>,
-    mass: f64,
-}
 /// The tangential histories of one particle's wall contacts, by (wall,
 /// feature).
 pub type WallHist = Vec<(u32, u32, ContactHistory)>;
@@ -261,10 +239,8 @@ pub struct Dem {
     slot_flags: Vec<u8>,
     wall_lists_stale: bool,
     linear_external: bool,
-    /// Per particle, what the contacts of the step see of it (written by
-    /// the step's first sweep and [`Dem::predict`]).
-    reach: Vec<Reach>,
-    seen: Vec<Seen>,
+    v_pred: Vec<Vector3<f64>>,
+    w_pred: Vec<Vector3<f64>>,
     stats: Stats,
     time: f64,
     last_order: Option<Vec<usize>>,
@@ -363,8 +339,8 @@ impl Dem {
             slot_flags: Vec::new(),
             wall_lists_stale: true,
             linear_external: false,
-            reach: vec![Reach::default(); n],
-            seen: vec![Seen::default(); n],
+            v_pred: vec![Vector3::zeros(); n],
+            w_pred: vec![Vector3::zeros(); n],
             stats: Stats::default(),
             time: 0.0,
             last_order: None,

@@ -67,8 +67,8 @@ impl Dem {
             .map(|&o| std::mem::take(&mut self.wall_hist[o]))
             .collect();
         let n = order.len();
-        self.reach.resize(n, Reach::default());
-        self.seen.resize(n, Seen::default());
+        self.v_pred.resize(n, Vector3::zeros());
+        self.w_pred.resize(n, Vector3::zeros());
         self.wall_out
             .resize(n, (Vector3::zeros(), Vector3::zeros()));
         // Pairs renamed; a pair whose particles swap order keeps its history
