@@ -1,16 +1,17 @@
 //! A bubbling fluidized bed: `N` of the paper's particles (10,000 by
 //! default) poured into a 0.108 x 0.108 m box and fluidized with air at
 //! 75 C at 2.5 u_mf (Wen-Yu: 2.8 m/s), Gidaspow drag, Model A, divided void
-//! fraction, cells of 2 diameters, DEM step 4e-6 s, gas step 2e-4 s, for
+//! fraction, cells of 2 diameters, DEM step 4e-6 s, gas step 2e-4 s (by default), for
 //! `SECONDS` of simulated time (2 by default). Prints the bed height, the
 //! pressure drop over the weight every 0.1 s, and at the end the time split
 //! between DEM, coupling and gas.
 //!
-//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [frozen|every-step] [PTOL]`
+//! `cargo run --release --example bubbling_bed -- [N] [SECONDS] [frozen|every-step] [PTOL] [INTERVAL]`
 //! (how often the drag law is evaluated, frozen by default as in the
 //! scenes; the pressure solve's relative
 //! tolerance, 1e-6 by default as in the scenes, its absolute one a tenth
-//! of it in 1/s).
+//! of it in 1/s; DEM steps per gas step, 50 by default: the gas step
+//! 2e-4 s).
 //! The end also gives the gas step's split by stage and its mean CG
 //! iterations and sub-steps.
 
@@ -64,7 +65,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         23,
     )?;
     let dem_dt = 4e-6;
-    let interval = 50;
+    let interval: usize = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(50);
+    if interval == 0 {
+        return Err("INTERVAL (DEM steps per gas step) must be at least 1, not 0".into());
+    }
     let mut dcfg = DemConfig::new(
         dem_dt,
         3e-4,
