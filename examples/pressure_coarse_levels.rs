@@ -9,7 +9,8 @@
 //!
 //! `SWEEPS` is the red-black sweeps before and after each coarse correction
 //! (the solver's default is 2), each optionally with the smoother's
-//! over-relaxation factor, `2:1.25` (1 by default, Gauss-Seidel), `TOL` the relative tolerance of the CG
+//! over-relaxation factor, `2:1.25` (1 by default, Gauss-Seidel), and
+//! optionally the coarsening, `2:1.25:connected` (`blocks` by default), `TOL` the relative tolerance of the CG
 //! (the scenes' default is 1e-6, 1e-8 until 2026-12-17); both may be comma-separated lists, and
 //! every combination with every `D` is run. The last column is the largest difference
 //! of the gas velocity on the faces from the first row's, over the first
@@ -21,6 +22,7 @@
 use std::path::Path;
 
 use granflow::{Scene, checkpoint};
+use granflow_gas::pressure::Coarsening;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Inside a pool, as `granflow run` steps a scene: the parallel passes
@@ -43,14 +45,21 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .ok_or(usage)?
         .split(',')
         .map(|s| {
-            let (count, omega) = s.split_once(':').unwrap_or((s, "1"));
+            let mut parts = s.split(':');
+            let count = parts.next().unwrap_or(s);
+            let omega = parts.next().unwrap_or("1");
+            let coarsening = match parts.next() {
+                None | Some("blocks") => Coarsening::Blocks,
+                Some("connected") => Coarsening::Connected,
+                Some(other) => return Err(format!("coarsening {other:?}: blocks or connected")),
+            };
             let count = count
                 .parse::<usize>()
                 .map_err(|e| format!("sweeps {count:?}: {e}"))?;
             let omega = omega
                 .parse::<f64>()
                 .map_err(|e| format!("relaxation {omega:?}: {e}"))?;
-            Ok::<_, String>((count, omega))
+            Ok::<_, String>((count, omega, coarsening))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let tolerances = args
@@ -68,9 +77,9 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .collect::<Result<Vec<_>, _>>()?;
     let bytes = std::fs::read(ckpt)?;
     println!(
-        "| sweeps | relaxation | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
+        "| sweeps | relaxation | coarsening | tolerance | coarsest at most (cells) | level cells | factored unknowns | factor input non-zeros | CG iterations per gas step | assembly ms per gas step | solve ms per gas step | velocity difference |"
     );
-    println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---|---:|---:|---|---:|---:|---:|---:|---:|---:|");
     let mut reference: Option<[Vec<f64>; 3]> = None;
     let mut settings = Vec::new();
     for &sweeps in &sweep_counts {
@@ -86,6 +95,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         gas.pressure_solver_mut().direct_cells = d;
         gas.pressure_solver_mut().sweeps = sweeps.0;
         gas.pressure_solver_mut().relaxation = sweeps.1;
+        gas.pressure_solver_mut().coarsening = sweeps.2;
         gas.pressure_solver_mut().tolerance = tol;
         let before = gas.timing();
         let steps0 = gas.steps();
@@ -108,9 +118,13 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let levels: Vec<String> = solver.level_cells().iter().map(|c| c.to_string()).collect();
         let n = steps as f64;
         println!(
-            "| {} | {} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
+            "| {} | {} | {} | {:.0e} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1e} |",
             sweeps.0,
             sweeps.1,
+            match sweeps.2 {
+                Coarsening::Blocks => "blocks",
+                Coarsening::Connected => "connected",
+            },
             tol,
             d,
             levels.join(" / "),

@@ -471,6 +471,7 @@ impl Simulation {
         g.pressure_tolerance = self.scene.gas.pressure_tolerance;
         g.divergence_tolerance = self.scene.gas.divergence_tolerance;
         g.pressure_relaxation = self.scene.gas.pressure_relaxation;
+        g.pressure_coarsening = self.scene.gas.pressure_coarsening.coarsening();
         Ok(g)
     }
 

@@ -172,6 +172,10 @@ fn bad_scenes_name_the_key() {
             with("[gas]", "[gas]\npressure_relaxation = 2.0"),
             "gas.pressure_relaxation",
         ),
+        (
+            with("[gas]", "[gas]\npressure_coarsening = \"amg\""),
+            "pressure_coarsening",
+        ),
     ];
     for (text, key) in cases {
         let e = err(&text);

@@ -405,12 +405,12 @@ const SETTLED_MAY_CHANGE: [&str; 8] = [
 /// (`granflow run --restart CKPT --fork`): the models and steps of a
 /// sensitivity study that leave the state's layout as it is (the DEM
 /// step, the drag law and its update, the void fraction, the spray zone,
-/// the nozzle momentum's spreading, the tolerances and the smoother's
-/// relaxation of the gas's pressure solve). The DEM engine, the coupling, the spray zone, the gas's solver
+/// the nozzle momentum's spreading, the tolerances, the smoother's
+/// relaxation and the coarsening of the gas's pressure solve). The DEM engine, the coupling, the spray zone, the gas's solver
 /// settings and the apparatus are rebuilt from the scene at a restore, so
 /// the checkpointed state continues under the new settings. A fork is a
 /// new run from the same state, bit-identical to nothing.
-pub const FORK_MAY_CHANGE: [&str; 10] = [
+pub const FORK_MAY_CHANGE: [&str; 11] = [
     "scene.dem_dt",
     "gas.drag",
     "gas.drag_update",
@@ -419,6 +419,7 @@ pub const FORK_MAY_CHANGE: [&str; 10] = [
     "gas.pressure_tolerance",
     "gas.divergence_tolerance",
     "gas.pressure_relaxation",
+    "gas.pressure_coarsening",
     "spray.",
     "apparatus.nozzle.momentum_",
 ];

@@ -146,6 +146,27 @@ impl DragKey {
     }
 }
 
+/// `gas.pressure_coarsening`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CoarseningKey {
+    /// Each coarse cell a 2 x 2 x 2 block (the default).
+    #[default]
+    Blocks,
+    /// Each coarse unknown a connected part of a block.
+    Connected,
+}
+
+impl CoarseningKey {
+    /// The gas's choice.
+    pub fn coarsening(&self) -> granflow_gas::Coarsening {
+        match self {
+            CoarseningKey::Blocks => granflow_gas::Coarsening::Blocks,
+            CoarseningKey::Connected => granflow_gas::Coarsening::Connected,
+        }
+    }
+}
+
 /// `gas.drag_update`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]

@@ -254,6 +254,12 @@ pub struct GasSection {
     /// measured in the gas chapter).
     #[serde(default = "d_prelax")]
     pub pressure_relaxation: f64,
+    /// How the pressure multigrid builds its coarse levels: `"blocks"`
+    /// (the default) or `"connected"` (each block's parts apart where a
+    /// thin wall splits it; the full Wurster takes it, measured in the gas
+    /// chapter).
+    #[serde(default)]
+    pub pressure_coarsening: CoarseningKey,
     /// The inlet velocities ramp linearly from zero over this time (s).
     #[serde(default = "d_ramp")]
     pub ramp_time: f64,
@@ -278,6 +284,7 @@ impl Default for GasSection {
             pressure_tolerance: d_ptol(),
             divergence_tolerance: d_dtol(),
             pressure_relaxation: d_prelax(),
+            pressure_coarsening: CoarseningKey::default(),
             ramp_time: d_ramp(),
         }
     }

@@ -77,7 +77,7 @@ pub mod solver;
 pub use boundary::{Boundary, Side};
 pub use error::GasError;
 pub use mesh::Mesh;
-pub use pressure::{Preconditioner, PressureSolver, SolveReport};
+pub use pressure::{Coarsening, Preconditioner, PressureSolver, SolveReport};
 pub use solver::{
     Gas, GasConfig, GasState, GasTiming, ModelForm, Scalar, ScalarBudget, StepReport,
 };

@@ -29,6 +29,7 @@ fn cfg(dt: f64) -> GasConfig {
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-12,
         pressure_relaxation: 1.0,
+        pressure_coarsening: granflow_gas::Coarsening::Blocks,
         ..GasConfig::air_75c(dt)
     }
 }

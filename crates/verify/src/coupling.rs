@@ -83,6 +83,7 @@ fn air(dt: f64) -> GasConfig {
         pressure_tolerance: 1e-10,
         divergence_tolerance: 1e-12,
         pressure_relaxation: 1.0,
+        pressure_coarsening: granflow_gas::Coarsening::Blocks,
         ..GasConfig::air_75c(dt)
     }
 }

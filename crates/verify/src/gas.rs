@@ -88,6 +88,7 @@ fn slab_config(density: f64, viscosity: f64, dt: f64) -> GasConfig {
         pressure_tolerance: 1e-10,
         divergence_tolerance: 1e-12,
         pressure_relaxation: 1.0,
+        pressure_coarsening: granflow_gas::Coarsening::Blocks,
         max_substeps: 1,
     }
 }
@@ -233,6 +234,7 @@ fn air(dt: f64) -> GasConfig {
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-13,
         pressure_relaxation: 1.0,
+        pressure_coarsening: granflow_gas::Coarsening::Blocks,
         ..GasConfig::air_75c(dt)
     }
 }

@@ -146,6 +146,7 @@ fn bed(n: usize, length: f64, superficial: f64, dt_max: f64, scalars: &[(f64, f6
         pressure_tolerance: 1e-12,
         divergence_tolerance: 1e-13,
         pressure_relaxation: 1.0,
+        pressure_coarsening: granflow_gas::Coarsening::Blocks,
         ..GasConfig::air_75c(steps_per)
     };
     cfg.viscosity = 1e-9;

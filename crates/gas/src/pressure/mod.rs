@@ -11,14 +11,20 @@
 //! Gauss-Seidel smoothing (red then black before, black then red after, so
 //! the preconditioner is symmetric), and an exact solve of the coarsest level
 //! (at most [`PressureSolver::direct_cells`] cells) by a sparse Cholesky
-//! factor from faer (`coarse.rs`; 20 sweeps where it is not definite). Every
-//! loop is parallel over z-planes and every reduction is summed in plane
-//! order, so the result is bit-identical for any thread count.
+//! factor from faer (`coarse.rs`; 20 sweeps where it is not definite). The
+//! coarse levels are structured grids of 2 x 2 x 2 blocks by default; with
+//! [`Coarsening::Connected`] each block gives one coarse unknown per
+//! connected part (`aggregate.rs`), so that a thin wall through a block
+//! keeps its two sides apart. Every loop over a structured level is
+//! parallel over z-planes and every reduction is summed in plane order;
+//! the aggregated levels' passes are serial: the result is bit-identical
+//! for any thread count.
 
 use rayon::prelude::*;
 
 use crate::coarse::CoarseFactor;
 
+mod aggregate;
 mod level;
 pub use level::Level;
 
@@ -101,6 +107,20 @@ fn remove_mean(v: &mut [f64], active: &[bool]) {
     }
 }
 
+/// How the multigrid builds its coarse levels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Coarsening {
+    /// Each coarse cell a 2 x 2 x 2 block of fine cells, on a structured
+    /// grid (the default).
+    #[default]
+    Blocks,
+    /// Each coarse unknown one connected part of such a block, through its
+    /// open links (`aggregate.rs`): a block split by a thin wall gives one
+    /// unknown per side. For meshes with thin walls (the Wurster's draft
+    /// tube); on a box it builds the blocks' levels, in slower passes.
+    Connected,
+}
+
 /// What a solve did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SolveReport {
@@ -148,6 +168,11 @@ pub struct PressureSolver {
     /// coarsest level is solved exactly by a sparse Cholesky factor.
     /// Takes effect at the next [`PressureSolver::rebuild_hierarchy`].
     pub direct_cells: usize,
+    /// How the coarse levels are built. Takes effect at the next
+    /// [`PressureSolver::rebuild_hierarchy`].
+    pub coarsening: Coarsening,
+    /// The coarse levels with [`Coarsening::Connected`].
+    agg: aggregate::Aggregation,
 }
 
 impl PressureSolver {
@@ -169,6 +194,8 @@ impl PressureSolver {
             sweeps: 2,
             relaxation: 1.0,
             direct_cells: DIRECT_CELLS,
+            coarsening: Coarsening::Blocks,
+            agg: aggregate::Aggregation::default(),
         };
         s.rebuild_hierarchy();
         s
@@ -186,7 +213,13 @@ impl PressureSolver {
     pub fn rebuild_hierarchy(&mut self) {
         self.levels[0].finish();
         let mut depth = 1;
-        while self.levels[depth - 1].len() > self.direct_cells.max(1) {
+        if self.coarsening == Coarsening::Connected {
+            self.agg.update(&self.levels[0], self.direct_cells.max(1));
+        } else {
+            self.agg = aggregate::Aggregation::default();
+        }
+        let aggregated = !self.agg.is_empty();
+        while !aggregated && self.levels[depth - 1].len() > self.direct_cells.max(1) {
             let Some(size) = self.levels[depth - 1].coarse_size() else {
                 break;
             };
@@ -204,7 +237,11 @@ impl PressureSolver {
         }
         self.levels.truncate(depth);
         let previous = self.coarse.take();
-        self.coarse = CoarseFactor::new(self.levels.last().expect("a level"), previous);
+        self.coarse = if aggregated {
+            None
+        } else {
+            CoarseFactor::new(self.levels.last().expect("a level"), previous)
+        };
         let sizes_held = self.work.len() == self.levels.len()
             && self
                 .work
@@ -227,17 +264,22 @@ impl PressureSolver {
 
     /// Levels in the hierarchy.
     pub fn depth(&self) -> usize {
-        self.levels.len()
+        self.level_cells().len()
     }
 
-    /// Cells of each level, finest first.
+    /// Cells (unknowns, on aggregated levels) of each level, finest first.
     pub fn level_cells(&self) -> Vec<usize> {
-        self.levels.iter().map(Level::len).collect()
+        let mut cells: Vec<usize> = self.levels.iter().map(Level::len).collect();
+        cells.extend(self.agg.sizes());
+        cells
     }
 
     /// The unknowns and the lower-triangle non-zeros of the coarsest
     /// level's factor (`None` when the smoother stands in for it).
     pub fn direct_size(&self) -> Option<(usize, usize)> {
+        if !self.agg.is_empty() {
+            return self.agg.direct_size();
+        }
         self.coarse.as_ref().map(|f| (f.unknowns(), f.nonzeros()))
     }
 
@@ -249,6 +291,24 @@ impl PressureSolver {
         let lv = &self.levels[level];
         let w = self.relaxation;
         x.iter_mut().for_each(|v| *v = 0.0);
+        if level == 0 && !self.agg.is_empty() {
+            // The aggregated levels' correction of the fine residual.
+            for _ in 0..self.sweeps {
+                lv.colour_sweep(x, b, tmp, 0, w);
+                lv.colour_sweep(x, b, tmp, 1, w);
+            }
+            lv.apply(x, tmp);
+            tmp.par_iter_mut()
+                .zip(b.par_iter())
+                .with_min_len(CELLS_PER_JOB)
+                .for_each(|(t, b)| *t = b - *t);
+            self.agg.correct(tmp, x, self.sweeps, w);
+            for _ in 0..self.sweeps {
+                lv.colour_sweep(x, b, tmp, 1, w);
+                lv.colour_sweep(x, b, tmp, 0, w);
+            }
+            return;
+        }
         if last {
             if let Some(factor) = &mut self.coarse {
                 factor.solve(lv, b, x);
@@ -303,6 +363,15 @@ impl PressureSolver {
                 std::mem::swap(&mut self.work[0][0], &mut self.z);
             }
         }
+    }
+
+    /// `z = M^-1 r`: the preconditioner applied once, as each CG iteration
+    /// applies it (for tests of its symmetry and definiteness, and for
+    /// comparisons). `r` and `z` have the finest level's length.
+    pub fn apply_preconditioner(&mut self, r: &[f64], z: &mut [f64]) {
+        self.r.copy_from_slice(r);
+        self.precondition();
+        z.copy_from_slice(&self.z);
     }
 
     /// Solve `A x = b` from the initial guess in `x` (a warm start).

@@ -37,6 +37,10 @@ pub struct GasConfig {
     /// Over-relaxation factor `omega` of the multigrid's red-black
     /// smoother (`p + omega (p_GS - p)`), in (0, 2); 1 is Gauss-Seidel.
     pub pressure_relaxation: f64,
+    /// How the pressure multigrid builds its coarse levels: by blocks (the
+    /// default), or by their connected parts where thin walls split them
+    /// (see [`crate::pressure::Coarsening`]).
+    pub pressure_coarsening: crate::pressure::Coarsening,
     /// Sub-steps a step may split into when the CFL or viscous number of
     /// `dt` is beyond its limit (eps interpolated linearly across them);
     /// 1: a checked step, an error beyond the limit.
@@ -57,6 +61,7 @@ impl GasConfig {
             pressure_tolerance: 1e-9,
             divergence_tolerance: 1e-10,
             pressure_relaxation: 1.0,
+            pressure_coarsening: crate::pressure::Coarsening::Blocks,
             max_substeps: 1,
         }
     }

@@ -246,6 +246,7 @@ impl Gas {
         let mut solver = PressureSolver::new(level);
         solver.tolerance = cfg.pressure_tolerance;
         solver.relaxation = cfg.pressure_relaxation;
+        solver.coarsening = cfg.pressure_coarsening;
         solver.absolute_tolerance = cfg.divergence_tolerance;
         let zeros = || vec![0.0; len];
         let mut gas = Self {
