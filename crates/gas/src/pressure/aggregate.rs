@@ -84,34 +84,51 @@ impl AggLevel {
     /// the sweep forth, and the preconditioner not symmetric.
     fn sweep(&self, x: &mut [f64], b: &[f64], tmp: &mut [f64], first: u8, w: f64) {
         for colour in [first, 1 - first] {
-            for u in 0..self.len() {
-                if self.colour[u] != colour {
-                    continue;
-                }
-                let mut s = b[u];
-                for e in self.entries(u) {
-                    s += self.val[e] * x[self.col[e] as usize];
-                }
-                let gs = s / self.diag[u];
-                tmp[u] = if w == 1.0 { gs } else { x[u] + w * (gs - x[u]) };
-            }
-            for u in 0..self.len() {
-                if self.colour[u] == colour {
-                    x[u] = tmp[u];
-                }
-            }
+            // Each unknown from the present values alone: in parallel,
+            // with the same bits in any order.
+            let xr = &*x;
+            tmp.par_iter_mut()
+                .enumerate()
+                .with_min_len(PAR_MIN)
+                .for_each(|(u, t)| {
+                    if self.colour[u] != colour {
+                        return;
+                    }
+                    let mut s = b[u];
+                    for e in self.entries(u) {
+                        s += self.val[e] * xr[self.col[e] as usize];
+                    }
+                    let gs = s / self.diag[u];
+                    *t = if w == 1.0 {
+                        gs
+                    } else {
+                        xr[u] + w * (gs - xr[u])
+                    };
+                });
+            x.par_iter_mut()
+                .zip(tmp.par_iter())
+                .zip(self.colour.par_iter())
+                .with_min_len(PAR_MIN)
+                .for_each(|((x, t), &c)| {
+                    if c == colour {
+                        *x = *t;
+                    }
+                });
         }
     }
 
     /// `r = b - A x`.
     fn residual(&self, x: &[f64], b: &[f64], r: &mut [f64]) {
-        for u in 0..self.len() {
-            let mut s = self.diag[u] * x[u];
-            for e in self.entries(u) {
-                s -= self.val[e] * x[self.col[e] as usize];
-            }
-            r[u] = b[u] - s;
-        }
+        r.par_iter_mut()
+            .enumerate()
+            .with_min_len(PAR_MIN)
+            .for_each(|(u, r)| {
+                let mut s = self.diag[u] * x[u];
+                for e in self.entries(u) {
+                    s -= self.val[e] * x[self.col[e] as usize];
+                }
+                *r = b[u] - s;
+            });
     }
 }
 
@@ -257,10 +274,12 @@ pub(crate) struct Aggregation {
     /// rows): the restriction gathers by them, in parallel.
     children_ptr: Vec<u32>,
     children: Vec<u32>,
-    /// The fine links that cross aggregates, as (cell, axis), and their
-    /// entries in the first level.
+    /// The fine links that cross aggregates, as (cell, axis), and per
+    /// entry of the first level the links it sums, ascending (compressed
+    /// rows): the values gather by them, in parallel.
     fine_links: Vec<(u32, u8)>,
-    fine_slots: Vec<(u32, u32)>,
+    entry_ptr: Vec<u32>,
+    entry_links: Vec<u32>,
     /// The fine level's halving per axis.
     fine_half: [f64; 3],
     levels: Vec<AggLevel>,
@@ -378,11 +397,29 @@ impl Aggregation {
                 fill[p as usize] += 1;
             }
         }
-        // Only the links that cross aggregates carry a value up.
+        // Only the links that cross aggregates carry a value up, each to
+        // its two entries.
+        let mut by_link = Vec::new();
         for (l, slot) in fine_links.into_iter().zip(slots) {
             if slot.0 != NONE {
                 s.fine_links.push(l);
-                s.fine_slots.push(slot);
+                by_link.push(slot);
+            }
+        }
+        s.entry_ptr = vec![0; first.col.len() + 1];
+        for &(s1, s2) in &by_link {
+            s.entry_ptr[s1 as usize + 1] += 1;
+            s.entry_ptr[s2 as usize + 1] += 1;
+        }
+        for e in 0..first.col.len() {
+            s.entry_ptr[e + 1] += s.entry_ptr[e];
+        }
+        let mut at = s.entry_ptr.clone();
+        s.entry_links = vec![0; 2 * by_link.len()];
+        for (k, &(s1, s2)) in by_link.iter().enumerate() {
+            for e in [s1 as usize, s2 as usize] {
+                s.entry_links[at[e] as usize] = k as u32;
+                at[e] += 1;
             }
         }
         s.levels.push(first);
@@ -438,7 +475,6 @@ impl Aggregation {
         let Some(first) = self.levels.first_mut() else {
             return;
         };
-        first.val.iter_mut().for_each(|v| *v = 0.0);
         let (ptr, children) = (&self.children_ptr, &self.children);
         first
             .g_bc
@@ -452,11 +488,25 @@ impl Aggregation {
                 }
                 *g = s;
             });
-        for (&(c, a), &(s1, s2)) in self.fine_links.iter().zip(&self.fine_slots) {
-            let g = self.fine_half[a as usize] * fine.g[a as usize][c as usize];
-            first.val[s1 as usize] += g;
-            first.val[s2 as usize] += g;
-        }
+        let (eptr, elinks, links, half) = (
+            &self.entry_ptr,
+            &self.entry_links,
+            &self.fine_links,
+            self.fine_half,
+        );
+        first
+            .val
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(PAR_MIN)
+            .for_each(|(e, v)| {
+                let mut s = 0.0;
+                for &k in &elinks[eptr[e] as usize..eptr[e + 1] as usize] {
+                    let (c, a) = links[k as usize];
+                    s += half[a as usize] * fine.g[a as usize][c as usize];
+                }
+                *v = s;
+            });
         first.finish();
         for l in 0..self.parents.len() {
             let (lower, upper) = self.levels.split_at_mut(l + 1);
@@ -623,11 +673,12 @@ impl Aggregation {
         (!self.chol.is_empty()).then_some((m, m * (m + 1) / 2))
     }
 
-    /// The coarse correction of the fine residual `r` added to the fine
-    /// `x`: `r` summed into the first level, one V-cycle of `sweeps`
+    /// The coarse correction of the fine residual `b - A x` (`ax` is
+    /// `A x`) added to the fine `x`: the residual summed into the first
+    /// level, one V-cycle of `sweeps`
     /// red-black sweeps (over-relaxed by `w`) each way, its result copied
     /// back onto the fine cells.
-    pub(crate) fn correct(&mut self, r: &[f64], x: &mut [f64], sweeps: usize, w: f64) {
+    pub(crate) fn correct(&mut self, b: &[f64], ax: &[f64], x: &mut [f64], sweeps: usize, w: f64) {
         // Gathered per unknown over its fine cells in ascending order (the
         // order of one pass over the fine cells), in parallel; the fine
         // level's passes are the large ones.
@@ -636,12 +687,12 @@ impl Aggregation {
             .par_iter_mut()
             .enumerate()
             .with_min_len(PAR_MIN)
-            .for_each(|(u, b)| {
+            .for_each(|(u, bu)| {
                 let mut s = 0.0;
                 for &c in &children[ptr[u] as usize..ptr[u + 1] as usize] {
-                    s += r[c as usize];
+                    s += b[c as usize] - ax[c as usize];
                 }
-                *b = s;
+                *bu = s;
             });
         self.cycle(0, sweeps, w);
         let e = &self.work[0][0];

@@ -298,11 +298,7 @@ impl PressureSolver {
                 lv.colour_sweep(x, b, tmp, 1, w);
             }
             lv.apply(x, tmp);
-            tmp.par_iter_mut()
-                .zip(b.par_iter())
-                .with_min_len(CELLS_PER_JOB)
-                .for_each(|(t, b)| *t = b - *t);
-            self.agg.correct(tmp, x, self.sweeps, w);
+            self.agg.correct(b, tmp, x, self.sweeps, w);
             for _ in 0..self.sweeps {
                 lv.colour_sweep(x, b, tmp, 1, w);
                 lv.colour_sweep(x, b, tmp, 0, w);
