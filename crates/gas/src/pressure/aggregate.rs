@@ -11,7 +11,10 @@
 //! (the path doubles); the boundary conductance is half the sum of the
 //! fine ones; restriction sums, prolongation copies (its transpose); the
 //! red-black colour of an unknown is its block's (two unknowns of one block
-//! are never linked, so the colouring holds). The coarsest level
+//! are never linked; where an odd periodic axis links two of one colour,
+//! each colour is computed from the present values before any is written,
+//! as the blocks' sweep does, which keeps the preconditioner symmetric).
+//! The coarsest level
 //! (at most [`PressureSolver::direct_cells`](super::PressureSolver::direct_cells)
 //! unknowns) is solved exactly by a dense Cholesky factor, each of its
 //! connected parts without a fixed pressure grounded at its first unknown
@@ -20,9 +23,11 @@
 //!
 //! Which links are open changes only when walls do: the aggregates and the
 //! sparsity are kept, and a gas step's rebuild refills the values in a
-//! fixed order. Every pass is serial (the aggregated levels are an eighth
-//! of the fine level and less), so the results do not depend on the thread
-//! count.
+//! fixed order. Each value of every pass is computed from fixed inputs in a
+//! fixed order, whether the pass runs in parallel (the sweeps, the
+//! residual, the transfers to and from the fine level, the first level's
+//! values) or serially (the rest, on levels an eighth of the fine one and
+//! less), so the results do not depend on the thread count.
 
 use rayon::prelude::*;
 

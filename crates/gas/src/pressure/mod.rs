@@ -17,8 +17,8 @@
 //! connected part (`aggregate.rs`), so that a thin wall through a block
 //! keeps its two sides apart. Every loop over a structured level is
 //! parallel over z-planes and every reduction is summed in plane order;
-//! the aggregated levels' passes are serial: the result is bit-identical
-//! for any thread count.
+//! the aggregated levels' passes compute each value in a fixed order: the
+//! result is bit-identical for any thread count.
 
 use rayon::prelude::*;
 
@@ -117,7 +117,9 @@ pub enum Coarsening {
     /// Each coarse unknown one connected part of such a block, through its
     /// open links (`aggregate.rs`): a block split by a thin wall gives one
     /// unknown per side. For meshes with thin walls (the Wurster's draft
-    /// tube); on a box it builds the blocks' levels, in slower passes.
+    /// tube: 6.9 CG iterations a gas step against 13.0); on a mesh without
+    /// them it builds the blocks' levels again, at the same cost per
+    /// iteration or up to a third more (the top spray's).
     Connected,
 }
 
