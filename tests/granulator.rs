@@ -30,7 +30,34 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
 
 #[test]
 fn restart_is_bit_identical() {
-    let scene = tiny();
+    restart_is_bit_identical_for(tiny());
+}
+
+/// The same with the pressure multigrid's connected coarse levels (the
+/// full Wurster's setting): a restore rebuilds them from the state, and
+/// the run goes on in the same bits. The run is checked to use the
+/// aggregated levels: their sizes differ from the blocks' levels (which
+/// count blocked cells too).
+#[test]
+fn restart_is_bit_identical_with_connected_coarsening() {
+    let text = TINY.replace("[gas]", "[gas]\npressure_coarsening = \"connected\"");
+    let scene = Scene::load(&text, "tiny_wurster connected").expect("valid");
+    let blocks = {
+        let mut s = settled(tiny());
+        run(&mut s, 1);
+        s.engine.gas_mut().unwrap().pressure_solver_mut().level_cells()
+    };
+    let connected = {
+        let mut s = settled(scene.clone());
+        run(&mut s, 1);
+        s.engine.gas_mut().unwrap().pressure_solver_mut().level_cells()
+    };
+    assert_eq!(blocks[0], connected[0]);
+    assert_ne!(blocks[1..], connected[1..], "{blocks:?} {connected:?}");
+    restart_is_bit_identical_for(scene);
+}
+
+fn restart_is_bit_identical_for(scene: Scene) {
     let mut a = settled(scene.clone());
     let start = checkpoint::to_bytes(&a);
     run(&mut a, 20);
