@@ -45,12 +45,20 @@ fn restart_is_bit_identical_with_connected_coarsening() {
     let blocks = {
         let mut s = settled(tiny());
         run(&mut s, 1);
-        s.engine.gas_mut().unwrap().pressure_solver_mut().level_cells()
+        s.engine
+            .gas_mut()
+            .unwrap()
+            .pressure_solver_mut()
+            .level_cells()
     };
     let connected = {
         let mut s = settled(scene.clone());
         run(&mut s, 1);
-        s.engine.gas_mut().unwrap().pressure_solver_mut().level_cells()
+        s.engine
+            .gas_mut()
+            .unwrap()
+            .pressure_solver_mut()
+            .level_cells()
     };
     assert_eq!(blocks[0], connected[0]);
     assert_ne!(blocks[1..], connected[1..], "{blocks:?} {connected:?}");
