@@ -42,8 +42,9 @@ fn restart_is_bit_identical() {
 fn restart_is_bit_identical_with_connected_coarsening() {
     let text = TINY.replace("[gas]", "[gas]\npressure_coarsening = \"connected\"");
     let scene = Scene::load(&text, "tiny_wurster connected").expect("valid");
-    let blocks = {
-        let mut s = settled(tiny());
+    // The pressure multigrid's level sizes after one interval.
+    let levels = |scene: Scene| {
+        let mut s = settled(scene);
         run(&mut s, 1);
         s.engine
             .gas_mut()
@@ -51,15 +52,7 @@ fn restart_is_bit_identical_with_connected_coarsening() {
             .pressure_solver_mut()
             .level_cells()
     };
-    let connected = {
-        let mut s = settled(scene.clone());
-        run(&mut s, 1);
-        s.engine
-            .gas_mut()
-            .unwrap()
-            .pressure_solver_mut()
-            .level_cells()
-    };
+    let (blocks, connected) = (levels(tiny()), levels(scene.clone()));
     assert_eq!(blocks[0], connected[0]);
     assert_ne!(blocks[1..], connected[1..], "{blocks:?} {connected:?}");
     restart_is_bit_identical_for(scene);

@@ -196,14 +196,7 @@ fn coarsen(
         .collect();
     pairs.sort_unstable();
     pairs.dedup();
-    let mut row_ptr = vec![0u32; nc + 1];
-    for &(p, _) in &pairs {
-        row_ptr[p as usize + 1] += 1;
-    }
-    for i in 0..nc {
-        row_ptr[i + 1] += row_ptr[i];
-    }
-    let col: Vec<u32> = pairs.iter().map(|&(_, q)| q).collect();
+    let (row_ptr, col) = compressed_rows(nc, pairs.iter().copied());
     let slot = |p: u32, q: u32| {
         let (a, b) = (
             row_ptr[p as usize] as usize,
@@ -239,8 +232,46 @@ fn coarsen(
     Some((level, parent, slots))
 }
 
-/// The factor `factor` of `a` (dense, `m` x `m`, row-major) in place, its
-/// lower triangle `L` with `a = L L^T`.
+/// Rows `0..rows` of the `(row, value)` items, each row's values in the
+/// items' order (compressed rows: row `r` is `values[ptr[r]..ptr[r + 1]]`).
+fn compressed_rows(
+    rows: usize,
+    items: impl Iterator<Item = (u32, u32)> + Clone,
+) -> (Vec<u32>, Vec<u32>) {
+    let mut ptr = vec![0u32; rows + 1];
+    for (r, _) in items.clone() {
+        ptr[r as usize + 1] += 1;
+    }
+    for r in 0..rows {
+        ptr[r + 1] += ptr[r];
+    }
+    let mut at = ptr.clone();
+    let mut values = vec![0; ptr[rows] as usize];
+    for (r, v) in items {
+        values[at[r as usize] as usize] = v;
+        at[r as usize] += 1;
+    }
+    (ptr, values)
+}
+
+/// `out[r]` = the sum over row `r` of `rows` (`ptr`, `values`, see
+/// [`compressed_rows`]) of `term(value)`, from +0 in the row's order: in
+/// parallel, with the bits of one pass in that order.
+fn gather(out: &mut [f64], ptr: &[u32], values: &[u32], term: impl Fn(usize) -> f64 + Sync) {
+    out.par_iter_mut()
+        .enumerate()
+        .with_min_len(PAR_MIN)
+        .for_each(|(r, o)| {
+            let mut s = 0.0;
+            for &v in &values[ptr[r] as usize..ptr[r + 1] as usize] {
+                s += term(v as usize);
+            }
+            *o = s;
+        });
+}
+
+/// The Cholesky factor of `a` (dense, `m` x `m`, row-major) in place: its
+/// lower triangle becomes `L` with `a = L L^T`.
 fn cholesky(a: &mut [f64], m: usize) {
     for j in 0..m {
         let mut d = a[j * m + j];
@@ -385,23 +416,14 @@ impl Aggregation {
             .iter()
             .map(|&u| if u == NONE { NONE } else { parent[u as usize] })
             .collect();
-        s.children_ptr = vec![0; first.len() + 1];
-        for &p in &s.fine_parent {
-            if p != NONE {
-                s.children_ptr[p as usize + 1] += 1;
-            }
-        }
-        for i in 0..first.len() {
-            s.children_ptr[i + 1] += s.children_ptr[i];
-        }
-        let mut fill = s.children_ptr.clone();
-        s.children = vec![0; fill[first.len()] as usize];
-        for (c, &p) in s.fine_parent.iter().enumerate() {
-            if p != NONE {
-                s.children[fill[p as usize] as usize] = c as u32;
-                fill[p as usize] += 1;
-            }
-        }
+        (s.children_ptr, s.children) = compressed_rows(
+            first.len(),
+            s.fine_parent
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| **p != NONE)
+                .map(|(c, &p)| (p, c as u32)),
+        );
         // Only the links that cross aggregates carry a value up, each to
         // its two entries.
         let mut by_link = Vec::new();
@@ -411,22 +433,13 @@ impl Aggregation {
                 by_link.push(slot);
             }
         }
-        s.entry_ptr = vec![0; first.col.len() + 1];
-        for &(s1, s2) in &by_link {
-            s.entry_ptr[s1 as usize + 1] += 1;
-            s.entry_ptr[s2 as usize + 1] += 1;
-        }
-        for e in 0..first.col.len() {
-            s.entry_ptr[e + 1] += s.entry_ptr[e];
-        }
-        let mut at = s.entry_ptr.clone();
-        s.entry_links = vec![0; 2 * by_link.len()];
-        for (k, &(s1, s2)) in by_link.iter().enumerate() {
-            for e in [s1 as usize, s2 as usize] {
-                s.entry_links[at[e] as usize] = k as u32;
-                at[e] += 1;
-            }
-        }
+        (s.entry_ptr, s.entry_links) = compressed_rows(
+            first.col.len(),
+            by_link
+                .iter()
+                .enumerate()
+                .flat_map(|(k, &(s1, s2))| [(s1, k as u32), (s2, k as u32)]),
+        );
         s.levels.push(first);
         loop {
             let lv = s.levels.last().expect("a level");
@@ -480,38 +493,14 @@ impl Aggregation {
         let Some(first) = self.levels.first_mut() else {
             return;
         };
-        let (ptr, children) = (&self.children_ptr, &self.children);
-        first
-            .g_bc
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .for_each(|(u, g)| {
-                let mut s = 0.0;
-                for &c in &children[ptr[u] as usize..ptr[u + 1] as usize] {
-                    s += 0.5 * fine.g_bc[c as usize];
-                }
-                *g = s;
-            });
-        let (eptr, elinks, links, half) = (
-            &self.entry_ptr,
-            &self.entry_links,
-            &self.fine_links,
-            self.fine_half,
-        );
-        first
-            .val
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .for_each(|(e, v)| {
-                let mut s = 0.0;
-                for &k in &elinks[eptr[e] as usize..eptr[e + 1] as usize] {
-                    let (c, a) = links[k as usize];
-                    s += half[a as usize] * fine.g[a as usize][c as usize];
-                }
-                *v = s;
-            });
+        gather(&mut first.g_bc, &self.children_ptr, &self.children, |c| {
+            0.5 * fine.g_bc[c]
+        });
+        let (links, half) = (&self.fine_links, self.fine_half);
+        gather(&mut first.val, &self.entry_ptr, &self.entry_links, |k| {
+            let (c, a) = links[k];
+            half[a as usize] * fine.g[a as usize][c as usize]
+        });
         first.finish();
         for l in 0..self.parents.len() {
             let (lower, upper) = self.levels.split_at_mut(l + 1);
@@ -687,18 +676,12 @@ impl Aggregation {
         // Gathered per unknown over its fine cells in ascending order (the
         // order of one pass over the fine cells), in parallel; the fine
         // level's passes are the large ones.
-        let (ptr, children) = (&self.children_ptr, &self.children);
-        self.work[0][1]
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .for_each(|(u, bu)| {
-                let mut s = 0.0;
-                for &c in &children[ptr[u] as usize..ptr[u + 1] as usize] {
-                    s += b[c as usize] - ax[c as usize];
-                }
-                *bu = s;
-            });
+        gather(
+            &mut self.work[0][1],
+            &self.children_ptr,
+            &self.children,
+            |c| b[c] - ax[c],
+        );
         self.cycle(0, sweeps, w);
         let e = &self.work[0][0];
         x.par_iter_mut()

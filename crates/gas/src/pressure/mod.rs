@@ -123,6 +123,15 @@ pub enum Coarsening {
     Connected,
 }
 
+/// `sweeps` red-black sweeps of `lv` on `x` (right-hand side `b`, scratch
+/// `tmp`), each the colours in `order`, over-relaxed by `w`.
+fn smooth(lv: &Level, [x, b, tmp]: [&mut Vec<f64>; 3], sweeps: usize, order: [usize; 2], w: f64) {
+    for _ in 0..sweeps {
+        lv.colour_sweep(x, b, tmp, order[0], w);
+        lv.colour_sweep(x, b, tmp, order[1], w);
+    }
+}
+
 /// What a solve did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SolveReport {
@@ -287,56 +296,42 @@ impl PressureSolver {
 
     fn vcycle(&mut self, level: usize) {
         // work[level] = [x, b, tmp]
-        let last = level + 1 == self.levels.len();
-        let (left, right) = self.work.split_at_mut(level + 1);
-        let [x, b, tmp] = &mut left[level];
-        let lv = &self.levels[level];
         let w = self.relaxation;
-        x.iter_mut().for_each(|v| *v = 0.0);
-        if level == 0 && !self.agg.is_empty() {
-            // The aggregated levels' correction of the fine residual.
-            for _ in 0..self.sweeps {
-                lv.colour_sweep(x, b, tmp, 0, w);
-                lv.colour_sweep(x, b, tmp, 1, w);
-            }
-            lv.apply(x, tmp);
-            self.agg.correct(b, tmp, x, self.sweeps, w);
-            for _ in 0..self.sweeps {
-                lv.colour_sweep(x, b, tmp, 1, w);
-                lv.colour_sweep(x, b, tmp, 0, w);
-            }
-            return;
-        }
-        if last {
-            if let Some(factor) = &mut self.coarse {
-                factor.solve(lv, b, x);
+        // The aggregated levels stand below the finest one, which is then
+        // the only structured level.
+        let aggregated = level == 0 && !self.agg.is_empty();
+        {
+            let [x, b, tmp] = &mut self.work[level];
+            let lv = &self.levels[level];
+            x.iter_mut().for_each(|v| *v = 0.0);
+            if level + 1 == self.levels.len() && !aggregated {
+                if let Some(factor) = &mut self.coarse {
+                    factor.solve(lv, b, x);
+                } else {
+                    smooth(lv, [x, b, tmp], 10, [0, 1], w);
+                    smooth(lv, [x, b, tmp], 10, [1, 0], w);
+                }
                 return;
             }
-            for _ in 0..10 {
-                lv.colour_sweep(x, b, tmp, 0, w);
-                lv.colour_sweep(x, b, tmp, 1, w);
-            }
-            for _ in 0..10 {
-                lv.colour_sweep(x, b, tmp, 1, w);
-                lv.colour_sweep(x, b, tmp, 0, w);
-            }
-            return;
+            smooth(lv, [x, b, tmp], self.sweeps, [0, 1], w);
         }
-        for _ in 0..self.sweeps {
-            lv.colour_sweep(x, b, tmp, 0, w);
-            lv.colour_sweep(x, b, tmp, 1, w);
+        if aggregated {
+            // The aggregated levels' correction of the fine residual.
+            let [x, b, tmp] = &mut self.work[0];
+            self.levels[0].apply(x, tmp);
+            self.agg.correct(b, tmp, x, self.sweeps, w);
+        } else {
+            let (left, right) = self.work.split_at_mut(level + 1);
+            let [x, b, _] = &mut left[level];
+            let coarse = &self.levels[level + 1];
+            self.levels[level].restrict_residual(x, b, coarse, &mut right[0][1]);
+            self.vcycle(level + 1);
+            let (left, right) = self.work.split_at_mut(level + 1);
+            let coarse = &self.levels[level + 1];
+            self.levels[level].prolong_add(&right[0][0], coarse, &mut left[level][0]);
         }
-        let coarse = &self.levels[level + 1];
-        lv.restrict_residual(x, b, coarse, &mut right[0][1]);
-        self.vcycle(level + 1);
-        let (left, right) = self.work.split_at_mut(level + 1);
-        let [x, b, tmp] = &mut left[level];
-        let lv = &self.levels[level];
-        lv.prolong_add(&right[0][0], &self.levels[level + 1], x);
-        for _ in 0..self.sweeps {
-            lv.colour_sweep(x, b, tmp, 1, w);
-            lv.colour_sweep(x, b, tmp, 0, w);
-        }
+        let [x, b, tmp] = &mut self.work[level];
+        smooth(&self.levels[level], [x, b, tmp], self.sweeps, [1, 0], w);
     }
 
     fn precondition(&mut self) {
