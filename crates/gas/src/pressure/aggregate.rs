@@ -82,12 +82,13 @@ impl AggLevel {
 
     /// One red-black Gauss-Seidel sweep, colour `first` then the other,
     /// over-relaxed by `w` (1: Gauss-Seidel's value itself). Each colour's
-    /// values come from the present ones into `tmp`, then are copied
-    /// back, as the blocks' sweep does: on a periodic axis of odd length
-    /// two linked unknowns share a colour, and updating them in place
-    /// would make the sweep back (the colours reversed) not the adjoint of
-    /// the sweep forth, and the preconditioner not symmetric.
-    fn sweep(&self, x: &mut [f64], b: &[f64], tmp: &mut [f64], first: u8, w: f64) {
+    /// values come from the present ones in `x` into `tmp`, with the other
+    /// colour's copied, and the arrays swap, as the blocks' sweep does: on
+    /// a periodic axis of odd length two linked unknowns share a colour,
+    /// and updating them in place would make the sweep back (the colours
+    /// reversed) not the adjoint of the sweep forth, and the
+    /// preconditioner not symmetric.
+    fn sweep(&self, x: &mut Vec<f64>, b: &[f64], tmp: &mut Vec<f64>, first: u8, w: f64) {
         for colour in [first, 1 - first] {
             // Each unknown from the present values alone: in parallel,
             // with the same bits in any order.
@@ -97,6 +98,7 @@ impl AggLevel {
                 .with_min_len(PAR_MIN)
                 .for_each(|(u, t)| {
                     if self.colour[u] != colour {
+                        *t = xr[u];
                         return;
                     }
                     let mut s = b[u];
@@ -110,15 +112,7 @@ impl AggLevel {
                         xr[u] + w * (gs - xr[u])
                     };
                 });
-            x.par_iter_mut()
-                .zip(tmp.par_iter())
-                .zip(self.colour.par_iter())
-                .with_min_len(PAR_MIN)
-                .for_each(|((x, t), &c)| {
-                    if c == colour {
-                        *x = *t;
-                    }
-                });
+            std::mem::swap(x, tmp);
         }
     }
 

@@ -79,6 +79,16 @@ fn relaxed<const GS: bool>(p: f64, gs: f64, w: f64) -> f64 {
     if GS { gs } else { p + w * (gs - p) }
 }
 
+/// [`relaxed`] with the choice made from `w` itself.
+#[inline(always)]
+fn relaxed_any(p: f64, gs: f64, w: f64) -> f64 {
+    if w == 1.0 {
+        relaxed::<true>(p, gs, w)
+    } else {
+        relaxed::<false>(p, gs, w)
+    }
+}
+
 /// The cells per axis and the periodic axes of a level: its neighbours'
 /// indices, apart from the link arrays (so that a pass may read them while
 /// it writes the level's other arrays).
@@ -341,13 +351,17 @@ impl Level {
     }
 
     /// One Gauss-Seidel pass over the cells of one colour (`(i+j+k) % 2`),
-    /// over-relaxed by `w` (see [`relaxed`]), computed from the present
-    /// values into `tmp` and copied back.
+    /// over-relaxed by `w` (see [`relaxed`]): the colour's cells computed
+    /// from the present values in `p`, the other cells copied, all into
+    /// `tmp`, which then becomes `p` (the two arrays swap). The other
+    /// colour's cells are copied a row at a time while the row is in the
+    /// cache, so no pass copies the new values back: a pass over the
+    /// 89,373 cells of the Wurster reads and writes a third less memory.
     pub(super) fn colour_sweep(
         &self,
-        p: &mut [f64],
+        p: &mut Vec<f64>,
         b: &[f64],
-        tmp: &mut [f64],
+        tmp: &mut Vec<f64>,
         colour: usize,
         w: f64,
     ) {
@@ -357,13 +371,41 @@ impl Level {
         } else {
             self.colour_sweep_as::<false>(p, b, tmp, colour, w);
         }
+        std::mem::swap(p, tmp);
+    }
+
+    /// [`Level::colour_sweep`] from `p = 0` into `p`, which need not be
+    /// zeroed: each cell of the colour goes to its Gauss-Seidel value from
+    /// zero neighbours, `relaxed(0, (b_c + 0) / diag_c, w)`, and every other
+    /// cell to zero. The same bits as zeroing `p` and sweeping (a sum of
+    /// products of non-negative conductances with `+0` is `+0`), and it reads only `b`, the diagonal and
+    /// the open cells: the V-cycle's first pass on each level.
+    pub(super) fn colour_sweep_from_zero(&self, p: &mut [f64], b: &[f64], colour: usize, w: f64) {
+        let plane = self.plane();
+        let n0 = self.n[0];
+        p.par_chunks_mut(plane)
+            .with_min_len(planes_per_job(plane))
+            .enumerate()
+            .for_each(|(k, ps)| {
+                for (j, pr) in ps.chunks_exact_mut(n0).enumerate() {
+                    let first = (colour + j + k) % 2;
+                    let base = k * plane + j * n0;
+                    pr.iter_mut().for_each(|v| *v = 0.0);
+                    for i in (first..n0).step_by(2) {
+                        let c = base + i;
+                        if self.active[c] {
+                            pr[i] = relaxed_any(0.0, (b[c] + 0.0) * self.inv_diag[c], w);
+                        }
+                    }
+                }
+            });
     }
 
     /// [`Level::colour_sweep`] with Gauss-Seidel's update (`GS`) or the
-    /// over-relaxed one.
+    /// over-relaxed one, into `tmp`.
     fn colour_sweep_as<const GS: bool>(
         &self,
-        p: &mut [f64],
+        p: &[f64],
         b: &[f64],
         tmp: &mut [f64],
         colour: usize,
@@ -372,72 +414,48 @@ impl Level {
         let plane = self.plane();
         let n = self.n;
         // The cells of one colour read only cells of the other: all of them
-        // are updated from the present values, in parallel, into `tmp`, and
-        // copied back (only those cells are touched in either pass).
-        {
-            let p_ro: &[f64] = p;
-            tmp.par_chunks_mut(plane)
-                .with_min_len(planes_per_job(plane))
-                .enumerate()
-                .for_each(|(k, ts)| {
-                    let len = n[0];
-                    // p_c = (b + sum G p_nb) / diag
-                    let update = |c: usize, i: usize, j: usize| {
-                        if self.active[c] {
-                            let gs =
-                                (b[c] + self.neighbour_sum(p_ro, c, [i, j, k])) * self.inv_diag[c];
-                            relaxed::<GS>(p_ro[c], gs, w)
-                        } else {
-                            p_ro[c]
-                        }
-                    };
-                    for (j, tr) in ts.chunks_exact_mut(len).enumerate() {
-                        let first = (colour + j + k) % 2;
-                        let base = k * plane + j * len;
-                        if !self.interior_row(j, k) {
-                            for i in (first..len).step_by(2) {
-                                tr[i] = update(base + i, i, j);
-                            }
-                            continue;
-                        }
-                        // The faces' cells by the general path, the
-                        // interior's by the row view.
-                        if first == 0 {
-                            tr[0] = update(base, 0, j);
-                        }
-                        if (len - 1) % 2 == first {
-                            tr[len - 1] = update(base + len - 1, len - 1, j);
-                        }
-                        let v = RowView::new(self, p_ro, base);
-                        let act = &self.active[base..base + len];
-                        let br = &b[base..base + len];
-                        let inv = &self.inv_diag[base..base + len];
-                        let mut i = 2 - first;
-                        while i + 1 < len {
-                            tr[i] = if act[i] {
-                                relaxed::<GS>(v.p[i], (br[i] + v.neighbour_sum(i)) * inv[i], w)
-                            } else {
-                                v.p[i]
-                            };
-                            i += 2;
-                        }
-                    }
-                });
-        }
-        p.par_chunks_mut(plane)
-            .zip(tmp.par_chunks(plane))
+        // are updated from the present values, in parallel.
+        tmp.par_chunks_mut(plane)
             .with_min_len(planes_per_job(plane))
             .enumerate()
-            .for_each(|(k, (ps, ts))| {
+            .for_each(|(k, ts)| {
                 let len = n[0];
-                for (j, (pr, tr)) in ps
-                    .chunks_exact_mut(len)
-                    .zip(ts.chunks_exact(len))
-                    .enumerate()
-                {
-                    let mut i = (colour + j + k) % 2;
-                    while i < len {
-                        pr[i] = tr[i];
+                // p_c = (b + sum G p_nb) / diag
+                let update = |c: usize, i: usize, j: usize| {
+                    if self.active[c] {
+                        let gs = (b[c] + self.neighbour_sum(p, c, [i, j, k])) * self.inv_diag[c];
+                        relaxed::<GS>(p[c], gs, w)
+                    } else {
+                        p[c]
+                    }
+                };
+                for (j, tr) in ts.chunks_exact_mut(len).enumerate() {
+                    let first = (colour + j + k) % 2;
+                    let base = k * plane + j * len;
+                    tr.copy_from_slice(&p[base..base + len]);
+                    if !self.interior_row(j, k) {
+                        for i in (first..len).step_by(2) {
+                            tr[i] = update(base + i, i, j);
+                        }
+                        continue;
+                    }
+                    // The faces' cells by the general path, the
+                    // interior's by the row view.
+                    if first == 0 {
+                        tr[0] = update(base, 0, j);
+                    }
+                    if (len - 1) % 2 == first {
+                        tr[len - 1] = update(base + len - 1, len - 1, j);
+                    }
+                    let v = RowView::new(self, p, base);
+                    let act = &self.active[base..base + len];
+                    let br = &b[base..base + len];
+                    let inv = &self.inv_diag[base..base + len];
+                    let mut i = 2 - first;
+                    while i + 1 < len {
+                        if act[i] {
+                            tr[i] = relaxed::<GS>(v.p[i], (br[i] + v.neighbour_sum(i)) * inv[i], w);
+                        }
                         i += 2;
                     }
                 }
@@ -664,6 +682,28 @@ mod tests {
                 };
                 prop_assert!((swept[c] - want).abs() <= 1e-13 * scale, "sweep at {}: {} against {}", c, swept[c], want);
             }
+        }
+
+        /// The first pass from zero is the sweep of a zeroed array, bit for
+        /// bit, whatever the array held before.
+        #[test]
+        fn sweep_from_zero_is_the_sweep_of_zeros(
+            n0 in 1usize..7, n1 in 1usize..7, n2 in 1usize..7,
+            periodic in proptest::array::uniform3(any::<bool>()),
+            seed in any::<u64>(),
+            colour in 0usize..2,
+            w in prop_oneof![Just(1.0), 0.5f64..1.9],
+        ) {
+            let lv = random_level([n0, n1, n2], periodic, seed);
+            let other = random_level([n0, n1, n2], [false; 3], !seed);
+            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let mut zeros = vec![0.0; lv.len()];
+            let mut tmp = vec![0.0; lv.len()];
+            lv.colour_sweep(&mut zeros, &b, &mut tmp, colour, w);
+            let mut held = other.g[0].clone();
+            lv.colour_sweep_from_zero(&mut held, &b, colour, w);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&held), bits(&zeros));
         }
 
         /// A level coarsened in place into one that held another level's

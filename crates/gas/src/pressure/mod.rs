@@ -132,6 +132,25 @@ fn smooth(lv: &Level, [x, b, tmp]: [&mut Vec<f64>; 3], sweeps: usize, order: [us
     }
 }
 
+/// [`smooth`] from `x = 0` (whatever `x` holds): the first pass by
+/// [`Level::colour_sweep_from_zero`], which reads neither `x` nor the
+/// links, with the same bits as zeroing `x` and smoothing.
+fn smooth_from_zero(
+    lv: &Level,
+    [x, b, tmp]: [&mut Vec<f64>; 3],
+    sweeps: usize,
+    order: [usize; 2],
+    w: f64,
+) {
+    if sweeps == 0 {
+        x.iter_mut().for_each(|v| *v = 0.0);
+        return;
+    }
+    lv.colour_sweep_from_zero(x, b, order[0], w);
+    lv.colour_sweep(x, b, tmp, order[1], w);
+    smooth(lv, [x, b, tmp], sweeps - 1, order, w);
+}
+
 /// What a solve did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SolveReport {
@@ -303,17 +322,17 @@ impl PressureSolver {
         {
             let [x, b, tmp] = &mut self.work[level];
             let lv = &self.levels[level];
-            x.iter_mut().for_each(|v| *v = 0.0);
             if level + 1 == self.levels.len() && !aggregated {
                 if let Some(factor) = &mut self.coarse {
+                    x.iter_mut().for_each(|v| *v = 0.0);
                     factor.solve(lv, b, x);
                 } else {
-                    smooth(lv, [x, b, tmp], 10, [0, 1], w);
+                    smooth_from_zero(lv, [x, b, tmp], 10, [0, 1], w);
                     smooth(lv, [x, b, tmp], 10, [1, 0], w);
                 }
                 return;
             }
-            smooth(lv, [x, b, tmp], self.sweeps, [0, 1], w);
+            smooth_from_zero(lv, [x, b, tmp], self.sweeps, [0, 1], w);
         }
         if aggregated {
             // The aggregated levels' correction of the fine residual.
