@@ -189,10 +189,13 @@ fn a_thin_wall_takes_fewer_iterations_connected() {
     assert!(d < 1e-7 * scale, "{d} of {scale}");
 }
 
-/// The same solve on 1 and 2 threads gives the same bits.
+/// The same solve on 1 and 2 threads gives the same bits, on a mesh large
+/// enough that every kind of pass runs in parallel jobs (38,400 cells;
+/// the first aggregated level's colours above the 1,024 unknowns of a
+/// sweep's job).
 #[test]
 fn connected_is_bit_identical_on_1_and_2_threads() {
-    let lv = random_level([12, 10, 20], [false, true, false], 0.2, true, 42);
+    let lv = random_level([32, 30, 40], [false, true, false], 0.2, true, 42);
     let b = rhs(&lv, 7);
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()

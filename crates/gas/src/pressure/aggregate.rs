@@ -40,6 +40,14 @@ const NONE: u32 = u32::MAX;
 /// level takes (as the structured levels' jobs).
 const PAR_MIN: usize = 4096;
 
+/// The fewest unknowns a parallel job of an aggregated level's sweep or
+/// residual takes: their rows are longer than the fine level's cells, and
+/// the Wurster's first aggregated level (8,186 unknowns, 4,093 a colour)
+/// ran on one thread at [`PAR_MIN`]; at 1,024 it runs on two, and the
+/// whole V-cycle took 1.60 against 1.89 ms (the best of eight runs each, in
+/// turn, on two threads).
+const SWEEP_MIN: usize = 1024;
+
 /// The most unknowns the coarsest level's dense factor takes.
 const DENSE_MAX: usize = 1024;
 
@@ -50,7 +58,8 @@ struct AggLevel {
     /// The block grid at this level.
     n: [usize; 3],
     coord: Vec<[u32; 3]>,
-    colour: Vec<u8>,
+    /// The unknowns of each colour, ascending.
+    by_colour: [Vec<u32>; 2],
     row_ptr: Vec<u32>,
     col: Vec<u32>,
     /// The link conductances, by entry.
@@ -68,6 +77,17 @@ impl AggLevel {
         self.row_ptr[u] as usize..self.row_ptr[u + 1] as usize
     }
 
+    /// `sum_e val_e x_col(e)` over row `u`'s entries in their order, from
+    /// `start`.
+    #[inline]
+    fn row_sum(&self, u: usize, start: f64, x: &[f64]) -> f64 {
+        let e = self.entries(u);
+        self.col[e.clone()]
+            .iter()
+            .zip(&self.val[e])
+            .fold(start, |s, (&c, &v)| s + v * x[c as usize])
+    }
+
     /// The diagonal from the links and the boundary conductance (1 for an
     /// unknown with neither, which is then decoupled).
     fn finish(&mut self) {
@@ -82,37 +102,38 @@ impl AggLevel {
 
     /// One red-black Gauss-Seidel sweep, colour `first` then the other,
     /// over-relaxed by `w` (1: Gauss-Seidel's value itself). Each colour's
-    /// values come from the present ones in `x` into `tmp`, with the other
-    /// colour's copied, and the arrays swap, as the blocks' sweep does: on
-    /// a periodic axis of odd length two linked unknowns share a colour,
-    /// and updating them in place would make the sweep back (the colours
-    /// reversed) not the adjoint of the sweep forth, and the
-    /// preconditioner not symmetric.
-    fn sweep(&self, x: &mut Vec<f64>, b: &[f64], tmp: &mut Vec<f64>, first: u8, w: f64) {
+    /// values come from the present ones in `x` into the front of `tmp`,
+    /// one per unknown of the colour, and are then written back, as the
+    /// blocks' sweep does: on a periodic axis of odd length two linked
+    /// unknowns share a colour, and updating them in place would make the
+    /// sweep back (the colours reversed) not the adjoint of the sweep
+    /// forth, and the preconditioner not symmetric. The passes run over
+    /// each colour's own list of unknowns: a test of every unknown's colour
+    /// mispredicts, on these irregular levels, about one branch in two,
+    /// and took the Wurster's first aggregated level (8,186 unknowns) 0.62
+    /// ms a V-cycle.
+    fn sweep(&self, x: &mut [f64], b: &[f64], tmp: &mut [f64], first: u8, w: f64) {
         for colour in [first, 1 - first] {
+            let list = &self.by_colour[colour as usize];
+            let t = &mut tmp[..list.len()];
             // Each unknown from the present values alone: in parallel,
             // with the same bits in any order.
             let xr = &*x;
-            tmp.par_iter_mut()
-                .enumerate()
-                .with_min_len(PAR_MIN)
-                .for_each(|(u, t)| {
-                    if self.colour[u] != colour {
-                        *t = xr[u];
-                        return;
-                    }
-                    let mut s = b[u];
-                    for e in self.entries(u) {
-                        s += self.val[e] * xr[self.col[e] as usize];
-                    }
-                    let gs = s / self.diag[u];
+            t.par_iter_mut()
+                .zip(list.par_iter())
+                .with_min_len(SWEEP_MIN)
+                .for_each(|(t, &u)| {
+                    let u = u as usize;
+                    let gs = self.row_sum(u, b[u], xr) / self.diag[u];
                     *t = if w == 1.0 {
                         gs
                     } else {
                         xr[u] + w * (gs - xr[u])
                     };
                 });
-            std::mem::swap(x, tmp);
+            for (&t, &u) in t.iter().zip(list) {
+                x[u as usize] = t;
+            }
         }
     }
 
@@ -120,12 +141,13 @@ impl AggLevel {
     fn residual(&self, x: &[f64], b: &[f64], r: &mut [f64]) {
         r.par_iter_mut()
             .enumerate()
-            .with_min_len(PAR_MIN)
+            .with_min_len(SWEEP_MIN)
             .for_each(|(u, r)| {
-                let mut s = self.diag[u] * x[u];
-                for e in self.entries(u) {
-                    s -= self.val[e] * x[self.col[e] as usize];
-                }
+                let e = self.entries(u);
+                let s = self.col[e.clone()]
+                    .iter()
+                    .zip(&self.val[e])
+                    .fold(self.diag[u] * x[u], |s, (&c, &v)| s - v * x[c as usize]);
                 *r = b[u] - s;
             });
     }
@@ -212,10 +234,14 @@ fn coarsen(
     let entries = col.len();
     let level = AggLevel {
         n: cn,
-        colour: ccoord
-            .iter()
-            .map(|c| ((c[0] + c[1] + c[2]) % 2) as u8)
-            .collect(),
+        by_colour: [0, 1].map(|colour| {
+            (0..nc as u32)
+                .filter(|&u| {
+                    let c = ccoord[u as usize];
+                    (c[0] + c[1] + c[2]) % 2 == colour
+                })
+                .collect()
+        }),
         coord: ccoord,
         row_ptr,
         col,
