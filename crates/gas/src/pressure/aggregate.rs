@@ -108,10 +108,12 @@ impl AggLevel {
     /// unknowns share a colour, and updating them in place would make the
     /// sweep back (the colours reversed) not the adjoint of the sweep
     /// forth, and the preconditioner not symmetric. The passes run over
-    /// each colour's own list of unknowns: a test of every unknown's colour
-    /// mispredicts, on these irregular levels, about one branch in two,
-    /// and took the Wurster's first aggregated level (8,186 unknowns) 0.62
-    /// ms a V-cycle.
+    /// each colour's own list of unknowns, with no test of each unknown's
+    /// colour (on these irregular levels the colours do not alternate in a
+    /// pattern a branch predictor follows, and this machine's counters
+    /// cannot say how often it missed): with the test, the Wurster's first
+    /// aggregated level (8,186 unknowns) took 0.62 ms a V-cycle, and the
+    /// lists took the whole V-cycle from 1.81 to 1.57 ms.
     fn sweep(&self, x: &mut [f64], b: &[f64], tmp: &mut [f64], first: u8, w: f64) {
         for colour in [first, 1 - first] {
             let list = &self.by_colour[colour as usize];
