@@ -37,7 +37,11 @@ impl Gas {
                 let links: [&mut [f64]; 3] = [l0, l1, l2];
                 for o in 0..lbc.len() {
                     let c = cells[kp * plane + o];
-                    let x = mesh.coords(c);
+                    // The compact cells are the interior's in order: the
+                    // coordinates from the position, with no division by
+                    // the mesh's ghosted dimensions.
+                    let x = [(o % n[0]) as isize, (o / n[0]) as isize, kp as isize];
+                    debug_assert_eq!(x, mesh.coords(c));
                     let (mut b, mut g_bc, mut g_bc_p) = (0.0, 0.0, 0.0); // G_bc p_out
                     for a in 0..3 {
                         let sa = s[a];
@@ -118,7 +122,7 @@ impl Gas {
                     *u = us[f];
                     return;
                 }
-                let ia = mesh.coords(f)[a];
+                let ia = mesh.coord(f, a);
                 let grad = if ia == 0 {
                     match bc_lo {
                         Boundary::Outlet { pressure } => (p[f] - pressure) / (0.5 * ha),
