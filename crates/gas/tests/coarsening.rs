@@ -191,11 +191,14 @@ fn a_thin_wall_takes_fewer_iterations_connected() {
 
 /// The same solve on 1 and 2 threads gives the same bits, on a mesh large
 /// enough that every kind of pass runs in parallel jobs (38,400 cells;
-/// the first aggregated level's colours above the 1,024 unknowns of a
-/// sweep's job).
+/// the first aggregated level's colours large enough for two jobs of a
+/// sweep, checked).
 #[test]
 fn connected_is_bit_identical_on_1_and_2_threads() {
     let lv = random_level([32, 30, 40], [false, true, false], 0.2, true, 42);
+    // Two jobs of at least 1,024 unknowns a colour need 4,096 unknowns.
+    let first = solver(lv.clone(), Coarsening::Connected, 64).level_cells()[1];
+    assert!(first >= 4096, "the first aggregated level has {first}");
     let b = rhs(&lv, 7);
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()

@@ -355,8 +355,8 @@ impl Level {
     /// from the present values in `p`, the other cells copied, all into
     /// `tmp`, which then becomes `p` (the two arrays swap). The other
     /// colour's cells are copied a row at a time while the row is in the
-    /// cache, so no pass copies the new values back: a pass over the
-    /// 89,373 cells of the Wurster reads and writes a third less memory.
+    /// cache, so no second pass over the arrays copies the new values
+    /// back.
     pub(super) fn colour_sweep(
         &self,
         p: &mut Vec<f64>,
@@ -378,8 +378,9 @@ impl Level {
     /// zeroed: each cell of the colour goes to its Gauss-Seidel value from
     /// zero neighbours, `relaxed(0, (b_c + 0) / diag_c, w)`, and every other
     /// cell to zero. The same bits as zeroing `p` and sweeping (a sum of
-    /// products of non-negative conductances with `+0` is `+0`), and it reads only `b`, the diagonal and
-    /// the open cells: the V-cycle's first pass on each level.
+    /// products of non-negative conductances with `+0` is `+0`), and it
+    /// reads only `b`, the diagonal and the open cells: the V-cycle's first
+    /// pass on each level.
     pub(super) fn colour_sweep_from_zero(&self, p: &mut [f64], b: &[f64], colour: usize, w: f64) {
         let plane = self.plane();
         let n0 = self.n[0];
