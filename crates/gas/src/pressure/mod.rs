@@ -395,24 +395,29 @@ impl PressureSolver {
         // The right-hand side on the open cells (its mean removed where no
         // pressure is fixed) is built in the residual's array, which then
         // becomes `b - A x`: no copy of `b` allocated per solve.
+        // Each pass below is element by element: in parallel, the same
+        // bits as on one thread.
         let mut r = std::mem::take(&mut self.r);
-        r.copy_from_slice(b);
-        for (c, v) in r.iter_mut().enumerate() {
-            if !lv.active[c] {
-                *v = 0.0;
-            }
-        }
+        r.par_iter_mut()
+            .zip(b.par_iter())
+            .zip(x.par_iter_mut())
+            .zip(lv.active.par_iter())
+            .with_min_len(CELLS_PER_JOB)
+            .for_each(|(((r, b), x), &open)| {
+                *r = if open { *b } else { 0.0 };
+                if !open {
+                    *x = 0.0;
+                }
+            });
         if singular {
             remove_mean(&mut r, &lv.active);
         }
-        for (c, v) in x.iter_mut().enumerate() {
-            if !lv.active[c] {
-                *v = 0.0;
-            }
-        }
         let bnorm = dot(&r, &r, plane, &mut self.parts).sqrt();
         lv.apply(x, &mut self.q);
-        r.iter_mut().zip(self.q.iter()).for_each(|(r, q)| *r -= q);
+        r.par_iter_mut()
+            .zip(self.q.par_iter())
+            .with_min_len(CELLS_PER_JOB)
+            .for_each(|(r, q)| *r -= q);
         self.r = r;
         let target = (self.tolerance * bnorm).max(self.absolute_tolerance * n_active.sqrt());
         let mut rnorm = dot(&self.r, &self.r, plane, &mut self.parts).sqrt();

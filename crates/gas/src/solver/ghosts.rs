@@ -115,86 +115,30 @@ impl Gas {
         }
     }
 
-    /// Fill the ghost layers of the face array of axis `a`.
+    /// Fill the ghost layers of the face array of axis `a`: along x, then
+    /// y, then z (a later axis's ghosts take the earlier ones' corners).
     pub(super) fn fill_face_ghosts(&self, a: usize, u: &mut [f64]) {
-        let n = self.mesh.n();
-        let dims = self.mesh.dims();
-        let g = GHOST as isize;
-        for b in 0..3 {
-            let (p, q) = Side {
-                axis: b,
-                high: false,
-            }
-            .others();
-            for iq in -g..(dims[q] as isize - g) {
-                for ip in -g..(dims[p] as isize - g) {
-                    let at = |ib: isize| {
-                        let mut x = [0isize; 3];
-                        x[b] = ib;
-                        x[p] = ip;
-                        x[q] = iq;
-                        self.mesh.idx(x[0], x[1], x[2])
-                    };
-                    let nb = n[b] as isize;
-                    for high in [false, true] {
-                        let bc = self.side_bc(b, high);
-                        if b == a {
-                            // Normal component: ghosts beyond the boundary face.
-                            for m in 1..=g {
-                                let (ghost, mirror, face) = if high {
-                                    (nb + m, nb - m, nb)
-                                } else {
-                                    (-m, m, 0)
-                                };
-                                u[at(ghost)] = match bc {
-                                    Boundary::Periodic => {
-                                        if high {
-                                            u[at(m)]
-                                        } else {
-                                            u[at(nb - m)]
-                                        }
-                                    }
-                                    Boundary::Wall { .. } | Boundary::Slip => -u[at(mirror)],
-                                    _ => u[at(face)],
-                                };
-                            }
-                            if high && *bc == Boundary::Periodic {
-                                u[at(nb)] = u[at(0)];
-                            }
-                        } else {
-                            for m in 0..g {
-                                let (ghost, mirror) = if high {
-                                    (nb + m, nb - 1 - m)
-                                } else {
-                                    (-1 - m, m)
-                                };
-                                u[at(ghost)] = match bc {
-                                    Boundary::Periodic => {
-                                        if high {
-                                            u[at(m)]
-                                        } else {
-                                            u[at(nb - 1 - m)]
-                                        }
-                                    }
-                                    Boundary::Wall { velocity } => {
-                                        2.0 * velocity[a] - u[at(mirror)]
-                                    }
-                                    Boundary::Slip | Boundary::Outlet { .. } => u[at(mirror)],
-                                    Boundary::Inlet { .. } => -u[at(mirror)],
-                                };
-                            }
-                        }
-                    }
-                }
-            }
-        }
+        self.fill_ghosts(u, |line, u| self.face_line(a, line, u));
     }
 
     /// Fill the ghost cells of a cell array: periodic wrap, else the value
     /// `inlet[side]` where given (inlets of a scalar), else zero gradient.
     pub(super) fn fill_cell_ghosts(&self, v: &mut [f64], inlet: Option<&[f64; 6]>) {
-        let n = self.mesh.n();
+        self.fill_ghosts(v, |line, v| self.cell_line(inlet, line, v));
+    }
+
+    /// Run `fill(line, values)` on every line of the array along each axis
+    /// in turn (x, y, z), in the order of the array's other two axes. Each
+    /// line's indices are its origin plus a multiple of its stride: no
+    /// index is computed from coordinates per point (with that, the
+    /// bubbling bed's ghost stage took 0.73-0.77 ms a gas step, and
+    /// 0.51-0.52 without, the same bits).
+    fn fill_ghosts<F>(&self, v: &mut [f64], fill: F)
+    where
+        F: Fn(Line, &mut [f64]),
+    {
         let dims = self.mesh.dims();
+        let s = self.mesh.stride();
         let g = GHOST as isize;
         for b in 0..3 {
             let (p, q) = Side {
@@ -202,37 +146,117 @@ impl Gas {
                 high: false,
             }
             .others();
-            for iq in -g..(dims[q] as isize - g) {
-                for ip in -g..(dims[p] as isize - g) {
-                    let at = |ib: isize| {
-                        let mut x = [0isize; 3];
-                        x[b] = ib;
-                        x[p] = ip;
-                        x[q] = iq;
-                        self.mesh.idx(x[0], x[1], x[2])
-                    };
-                    let nb = n[b] as isize;
-                    for high in [false, true] {
-                        let bc = self.side_bc(b, high);
-                        let side = 2 * b + usize::from(high);
-                        for m in 0..=g {
-                            if !high && m == g {
-                                continue;
-                            }
-                            let (ghost, mirror, wrap) = if high {
-                                (nb + m, nb - 1 - m.min(nb - 1), m.min(nb - 1))
-                            } else {
-                                (-1 - m, m.min(nb - 1), nb - 1 - m.min(nb - 1))
-                            };
-                            v[at(ghost)] = match (bc, inlet) {
-                                (Boundary::Periodic, _) => v[at(wrap)],
-                                (Boundary::Inlet { .. }, Some(vals)) => vals[side],
-                                _ => v[at(mirror)],
-                            };
-                        }
-                    }
+            for iq in 0..dims[q] {
+                for ip in 0..dims[p] {
+                    // The array index of the line's point i_b = 0.
+                    let origin = (g as usize * s[b] + ip * s[p] + iq * s[q]) as isize;
+                    fill(
+                        Line {
+                            b,
+                            origin,
+                            stride: s[b] as isize,
+                            n: self.mesh.n()[b] as isize,
+                        },
+                        v,
+                    );
                 }
             }
         }
+    }
+
+    /// The ghosts of one line of the face array of axis `a`.
+    fn face_line(&self, a: usize, line: Line, u: &mut [f64]) {
+        let (b, nb, at) = (line.b, line.n, |ib| line.at(ib));
+        let g = GHOST as isize;
+        for high in [false, true] {
+            let bc = self.side_bc(b, high);
+            if b == a {
+                // Normal component: ghosts beyond the boundary face.
+                for m in 1..=g {
+                    let (ghost, mirror, face) = if high {
+                        (nb + m, nb - m, nb)
+                    } else {
+                        (-m, m, 0)
+                    };
+                    u[at(ghost)] = match bc {
+                        Boundary::Periodic => {
+                            if high {
+                                u[at(m)]
+                            } else {
+                                u[at(nb - m)]
+                            }
+                        }
+                        Boundary::Wall { .. } | Boundary::Slip => -u[at(mirror)],
+                        _ => u[at(face)],
+                    };
+                }
+                if high && *bc == Boundary::Periodic {
+                    u[at(nb)] = u[at(0)];
+                }
+            } else {
+                for m in 0..g {
+                    let (ghost, mirror) = if high {
+                        (nb + m, nb - 1 - m)
+                    } else {
+                        (-1 - m, m)
+                    };
+                    u[at(ghost)] = match bc {
+                        Boundary::Periodic => {
+                            if high {
+                                u[at(m)]
+                            } else {
+                                u[at(nb - 1 - m)]
+                            }
+                        }
+                        Boundary::Wall { velocity } => 2.0 * velocity[a] - u[at(mirror)],
+                        Boundary::Slip | Boundary::Outlet { .. } => u[at(mirror)],
+                        Boundary::Inlet { .. } => -u[at(mirror)],
+                    };
+                }
+            }
+        }
+    }
+
+    /// The ghosts of one line of a cell array.
+    fn cell_line(&self, inlet: Option<&[f64; 6]>, line: Line, v: &mut [f64]) {
+        let (b, nb, at) = (line.b, line.n, |ib| line.at(ib));
+        let g = GHOST as isize;
+        for high in [false, true] {
+            let bc = self.side_bc(b, high);
+            let side = 2 * b + usize::from(high);
+            for m in 0..=g {
+                if !high && m == g {
+                    continue;
+                }
+                let (ghost, mirror, wrap) = if high {
+                    (nb + m, nb - 1 - m.min(nb - 1), m.min(nb - 1))
+                } else {
+                    (-1 - m, m.min(nb - 1), nb - 1 - m.min(nb - 1))
+                };
+                v[at(ghost)] = match (bc, inlet) {
+                    (Boundary::Periodic, _) => v[at(wrap)],
+                    (Boundary::Inlet { .. }, Some(vals)) => vals[side],
+                    _ => v[at(mirror)],
+                };
+            }
+        }
+    }
+}
+
+/// A line of an array along axis `b`: the index of its point `i` (`-GHOST`
+/// to `n + GHOST`) is `origin + i stride`; `n` the cells along it.
+#[derive(Clone, Copy)]
+struct Line {
+    b: usize,
+    origin: isize,
+    stride: isize,
+    n: isize,
+}
+
+impl Line {
+    /// The array index of the line's point `i`.
+    #[inline]
+    fn at(&self, i: isize) -> usize {
+        (self.origin + i * self.stride) as usize
     }
 }

@@ -178,6 +178,11 @@ pub struct Gas {
     ustar: [Vec<f64>; 3],
     af: [Vec<f64>; 3],
     flux: [Vec<f64>; 3],
+    /// The momentum predictor's convective fluxes through the high
+    /// interfaces along y and z of each face (scratch, kept).
+    interface_flux: [Vec<f64>; 2],
+    /// The particles' impulse per z-plane in the predictor (scratch, kept).
+    plane_impulse: Vec<f64>,
     unknown: [Vec<bool>; 3],
     compact: Vec<usize>,
     source_impulse: [f64; 3],
@@ -249,6 +254,7 @@ impl Gas {
         solver.coarsening = cfg.pressure_coarsening;
         solver.absolute_tolerance = cfg.divergence_tolerance;
         let zeros = || vec![0.0; len];
+        let planes = mesh.dims()[2];
         let mut gas = Self {
             unknown: [vec![false; len], vec![false; len], vec![false; len]],
             mesh,
@@ -267,6 +273,8 @@ impl Gas {
             ustar: [zeros(), zeros(), zeros()],
             af: [zeros(), zeros(), zeros()],
             flux: [zeros(), zeros(), zeros()],
+            interface_flux: [zeros(), zeros()],
+            plane_impulse: vec![0.0; planes],
             rhs: vec![0.0; compact.len()],
             split_eps: [Vec::new(), Vec::new()],
             pc: vec![0.0; compact.len()],
@@ -627,27 +635,46 @@ impl Gas {
     /// error naming the cell.
     fn continuity_residual(&self, eps: &[f64], eps_next: &[f64]) -> Result<f64, GasError> {
         let (dt, s, hm) = (self.cfg.dt, self.mesh.stride(), self.mesh.h());
-        let cells = &self.compact;
-        let mut resid = 0.0f64;
-        for &c in cells {
-            if self.mesh.is_solid(c) {
-                continue;
-            }
-            let mut d = 0.0;
-            for a in 0..3 {
-                let sa = s[a];
-                let efl = 0.5 * (eps_next[c] + eps_next[c - sa]);
-                let efh = 0.5 * (eps_next[c + sa] + eps_next[c]);
-                d += (efh * self.u[a][c + sa] - efl * self.u[a][c]) / hm[a];
-            }
-            let r = (eps_next[c] - eps[c]) / dt + d - self.volume_source[c];
-            resid = resid.max(r.abs());
-            if !r.is_finite() {
-                return Err(GasError::NotFinite {
-                    step: self.step,
-                    cell: c,
-                });
-            }
+        let (mesh, u, q) = (&self.mesh, &self.u, &self.volume_source);
+        // In parallel: the largest |r| (a maximum, whatever the order) and
+        // the first cell (the lowest index) whose residual is not finite.
+        let (resid, bad) = self
+            .compact
+            .par_iter()
+            .with_min_len(4096)
+            .map(|&c| {
+                if mesh.is_solid(c) {
+                    return (0.0, None);
+                }
+                let mut d = 0.0;
+                for a in 0..3 {
+                    let sa = s[a];
+                    let efl = 0.5 * (eps_next[c] + eps_next[c - sa]);
+                    let efh = 0.5 * (eps_next[c + sa] + eps_next[c]);
+                    d += (efh * u[a][c + sa] - efl * u[a][c]) / hm[a];
+                }
+                let r = (eps_next[c] - eps[c]) / dt + d - q[c];
+                if r.is_finite() {
+                    (r.abs(), None)
+                } else {
+                    (0.0, Some(c))
+                }
+            })
+            .reduce(
+                || (0.0f64, None),
+                |(ra, ba), (rb, bb)| {
+                    let bad = match (ba, bb) {
+                        (Some(x), Some(y)) => Some(x.min(y)),
+                        (x, y) => x.or(y),
+                    };
+                    (ra.max(rb), bad)
+                },
+            );
+        if let Some(cell) = bad {
+            return Err(GasError::NotFinite {
+                step: self.step,
+                cell,
+            });
         }
         Ok(resid)
     }

@@ -9,6 +9,7 @@ use rayon::prelude::*;
 use super::Gas;
 use crate::boundary::Boundary;
 use crate::error::GasError;
+use crate::mesh::GHOST;
 use crate::pressure::SolveReport;
 
 impl Gas {
@@ -113,31 +114,45 @@ impl Gas {
             let sa = s[a];
             let ha = hm[a];
             let (us, af, unknown, p) = (&self.ustar[a], &self.af[a], &self.unknown[a], &self.p);
-            let mesh = &self.mesh;
             let bc_lo = &self.bc[2 * a];
             let bc_hi = &self.bc[2 * a + 1];
             let na = n[a] as isize;
-            self.u[a].par_iter_mut().enumerate().for_each(|(f, u)| {
-                if !unknown[f] {
-                    *u = us[f];
-                    return;
-                }
-                let ia = mesh.coord(f, a);
-                let grad = if ia == 0 {
-                    match bc_lo {
-                        Boundary::Outlet { pressure } => (p[f] - pressure) / (0.5 * ha),
-                        _ => (p[f] - p[f - sa]) / ha,
+            let (dims, g) = (self.mesh.dims(), GHOST as isize);
+            // Plane by plane and row by row, so that each face's coordinate
+            // along `a` comes from its place (no division per face).
+            self.u[a]
+                .par_chunks_mut(s[2])
+                .enumerate()
+                .for_each(|(kp, plane)| {
+                    for (jr, row) in plane.chunks_mut(dims[0]).enumerate() {
+                        let first = kp * s[2] + jr * dims[0];
+                        for (i, u) in row.iter_mut().enumerate() {
+                            let f = first + i;
+                            if !unknown[f] {
+                                *u = us[f];
+                                continue;
+                            }
+                            let ia = [i, jr, kp][a] as isize - g;
+                            debug_assert_eq!(ia, self.mesh.coord(f, a));
+                            let grad = if ia == 0 {
+                                match bc_lo {
+                                    Boundary::Outlet { pressure } => (p[f] - pressure) / (0.5 * ha),
+                                    _ => (p[f] - p[f - sa]) / ha,
+                                }
+                            } else if ia == na {
+                                match bc_hi {
+                                    Boundary::Outlet { pressure } => {
+                                        (pressure - p[f - sa]) / (0.5 * ha)
+                                    }
+                                    _ => (p[f] - p[f - sa]) / ha,
+                                }
+                            } else {
+                                (p[f] - p[f - sa]) / ha
+                            };
+                            *u = us[f] - af[f] * grad;
+                        }
                     }
-                } else if ia == na {
-                    match bc_hi {
-                        Boundary::Outlet { pressure } => (pressure - p[f - sa]) / (0.5 * ha),
-                        _ => (p[f] - p[f - sa]) / ha,
-                    }
-                } else {
-                    (p[f] - p[f - sa]) / ha
-                };
-                *u = us[f] - af[f] * grad;
-            });
+                });
             // Periodic copy.
             if *bc_hi == Boundary::Periodic {
                 let mut u = std::mem::take(&mut self.u[a]);
