@@ -13,7 +13,8 @@
 //! of it in 1/s; DEM steps per gas step, 50 by default: the gas step
 //! 2e-4 s).
 //! The end also gives the gas step's split by stage and its mean CG
-//! iterations and sub-steps.
+//! iterations and sub-steps, and a hash of the gas's velocities and
+//! pressure (the same hash from two builds means the same bits).
 
 use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
@@ -198,5 +199,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         iterations as f64 / gas_steps as f64,
         substeps as f64 / gas_steps as f64
     );
+    // FNV-1a of the gas's velocities and pressure at the end: two builds
+    // that print the same hash stepped the same bits.
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in c.gas.u.iter().flatten().chain(&c.gas.p) {
+        for byte in v.to_bits().to_le_bytes() {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    println!("gas state hash {hash:016x}");
     Ok(())
 }

@@ -5,7 +5,8 @@
 //! the CG iterations. Then the pressure preconditioner (the scene's own
 //! settings) is applied `REPS` times to one fixed pseudo-random residual,
 //! and it prints the time per application and a checksum of the result
-//! (the same checksum from two builds means the same bits). Not part of
+//! (the same checksum from two builds means the same bits), and a hash of
+//! the gas's velocities and pressure after the window (likewise). Not part of
 //! CI; the gas chapter's session-26 table was made with it, the build
 //! before and the build after run in turn.
 //!
@@ -77,6 +78,16 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|(name, s)| format!("{name} {:.2}", per(*s)))
         .collect();
     println!("gas stages (ms a gas step): {}", parts.join(", "));
+    // FNV-1a of the gas's velocities and pressure after the window: two
+    // builds that print the same hash stepped the same bits.
+    let g = sim.gas().ok_or("no gas")?;
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in g.u.iter().flatten().chain(&g.p) {
+        for byte in v.to_bits().to_le_bytes() {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    println!("gas state hash {hash:016x}");
     let solver = sim.engine.gas_mut().ok_or("no gas")?.pressure_solver_mut();
     let n = solver.level_cells()[0];
     // A fixed residual from a 64-bit LCG, uniform in [-0.5, 0.5).
