@@ -44,7 +44,10 @@ impl Gas {
             let vol_dt = self.mesh.cell_volume() * dt;
             // Each job takes a run of whole z-planes in order, so that a
             // face's low interfaces along y and z are the high ones of faces
-            // it has computed (kept in `hi`), and along x the one before.
+            // it has computed (kept in `hi_y` and `hi_z`), and along x the
+            // one before (`hi_x`, by index: across a row's end too). About
+            // four runs a thread balance the load; the run length changes
+            // which interfaces are kept, never their values.
             let planes = us.len() / plane;
             let per_job = planes.div_ceil(4 * rayon::current_num_threads()).max(1);
             let [hi_y, hi_z] = &mut self.interface_flux;
