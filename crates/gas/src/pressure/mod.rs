@@ -285,10 +285,15 @@ impl PressureSolver {
                 .map(|l| [vec![0.0; l.len()], vec![0.0; l.len()], vec![0.0; l.len()]])
                 .collect();
         }
+        // Each of these is written whole before it is read (the solve's
+        // setup writes `r`, the preconditioner `z`, `d` is copied from `z`,
+        // `apply` writes every entry of `q`): sized, not zeroed, per step.
         let n = self.levels[0].len();
         for v in [&mut self.r, &mut self.z, &mut self.d, &mut self.q] {
-            v.clear();
-            v.resize(n, 0.0);
+            if v.len() != n {
+                v.clear();
+                v.resize(n, 0.0);
+            }
         }
     }
 

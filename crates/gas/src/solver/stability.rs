@@ -22,7 +22,15 @@ impl Gas {
                 && matches!(self.bc[2 * a], Boundary::Slip | Boundary::Periodic)
                 && matches!(self.bc[2 * a + 1], Boundary::Slip | Boundary::Periodic)
         };
-        let axes: Vec<usize> = (0..3).filter(|&a| !flat(a)).collect();
+        // The axes that limit the step, on the stack (no allocation per
+        // step).
+        let mut limiting = [0usize; 3];
+        let mut count = 0;
+        for a in (0..3).filter(|&a| !flat(a)) {
+            limiting[count] = a;
+            count += 1;
+        }
+        let axes = &limiting[..count];
         let cfl = self
             .compact
             .par_iter()
