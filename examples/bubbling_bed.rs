@@ -16,6 +16,9 @@
 //! iterations and sub-steps, and a hash of the gas's velocities and
 //! pressure (the same hash from two builds means the same bits).
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
 use granflow_coupling::{Coupling, CouplingConfig, VoidFraction};
 use granflow_dem::fill::random_fill;
@@ -201,12 +204,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     // FNV-1a of the gas's velocities and pressure at the end: two builds
     // that print the same hash stepped the same bits.
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for v in c.gas.u.iter().flatten().chain(&c.gas.p) {
-        for byte in v.to_bits().to_le_bytes() {
-            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-        }
-    }
+    let hash = engine_timing::gas_state_hash(&c.gas);
     println!("gas state hash {hash:016x}");
     Ok(())
 }

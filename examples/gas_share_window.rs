@@ -13,17 +13,16 @@
 //! `cargo run --release --example gas_share_window -- SCENE CHECKPOINT [GAS_STEPS] [REPS]`
 //! (40 and 100 by default).
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use std::path::Path;
 use std::time::Instant;
 
 use granflow::{Scene, checkpoint};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // Inside a pool, as `granflow run` steps a scene.
-    rayon::ThreadPoolBuilder::new()
-        .build()?
-        .install(|| timed_main().map_err(|e| e.to_string()))?;
-    Ok(())
+    engine_timing::in_pool(timed_main)
 }
 
 fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
@@ -80,13 +79,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     println!("gas stages (ms a gas step): {}", parts.join(", "));
     // FNV-1a of the gas's velocities and pressure after the window: two
     // builds that print the same hash stepped the same bits.
-    let g = sim.gas().ok_or("no gas")?;
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for v in g.u.iter().flatten().chain(&g.p) {
-        for byte in v.to_bits().to_le_bytes() {
-            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-        }
-    }
+    let hash = engine_timing::gas_state_hash(sim.gas().ok_or("no gas")?);
     println!("gas state hash {hash:016x}");
     let solver = sim.engine.gas_mut().ok_or("no gas")?.pressure_solver_mut();
     let n = solver.level_cells()[0];

@@ -11,6 +11,9 @@
 //! takes that scene's nozzle momentum in place of the checkpoint's and runs
 //! `INTERVALS` gas steps to adjust before the timings.
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use std::path::Path;
 use std::time::Instant;
 
@@ -74,13 +77,7 @@ fn time(
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // Inside a pool, as `granflow run` steps a scene: the parallel passes
-    // are then started from a worker of the pool, not injected into it
-    // from outside, which costs more per pass.
-    rayon::ThreadPoolBuilder::new()
-        .build()?
-        .install(|| timed_main().map_err(|e| e.to_string()))?;
-    Ok(())
+    engine_timing::in_pool(timed_main)
 }
 
 fn timed_main() -> Result<(), Box<dyn std::error::Error>> {

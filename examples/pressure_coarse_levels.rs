@@ -19,19 +19,16 @@
 //!
 //! `cargo run --release --example pressure_coarse_levels -- SCENE CHECKPOINT STEPS SWEEPS TOL D1 [D2 ...]`
 
+#[path = "engine_timing/mod.rs"]
+mod engine_timing;
+
 use std::path::Path;
 
 use granflow::{Scene, checkpoint};
 use granflow_gas::pressure::Coarsening;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // Inside a pool, as `granflow run` steps a scene: the parallel passes
-    // are then started from a worker of the pool, not injected into it
-    // from outside, which costs more per pass.
-    rayon::ThreadPoolBuilder::new()
-        .build()?
-        .install(|| timed_main().map_err(|e| e.to_string()))?;
-    Ok(())
+    engine_timing::in_pool(timed_main)
 }
 
 fn timed_main() -> Result<(), Box<dyn std::error::Error>> {

@@ -1,24 +1,52 @@
-//! What the engine-timing examples share (`#[path]`-included, so each
-//! example stays one file to run): the state hash that says whether two
-//! builds or thread counts gave the same state, and the engine's pass
-//! split.
+//! What the timing examples share (`#[path]`-included, so each example
+//! stays one file to run): the state hashes that say whether two builds or
+//! thread counts gave the same state, the engine's pass split, and the
+//! thread pool a timed run steps in.
 
 #![allow(dead_code)] // each example uses some of them
 
 use granflow_dem::{Dem, DemTiming};
+use granflow_gas::Gas;
+
+/// FNV-1a over the bits of `values`, in order (little-endian bytes).
+pub fn bits_hash<'a>(values: impl IntoIterator<Item = &'a f64>) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in values {
+        for byte in v.to_bits().to_le_bytes() {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    hash
+}
 
 /// FNV-1a over the bits of every position and velocity: equal for two
 /// builds (or thread counts) exactly when their states are identical.
 pub fn state_hash(dem: &Dem) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for (x, v) in dem.particles.position.iter().zip(&dem.particles.velocity) {
-        for c in x.iter().chain(v.iter()) {
-            for byte in c.to_bits().to_le_bytes() {
-                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
-    hash
+    let p = &dem.particles;
+    bits_hash(
+        p.position
+            .iter()
+            .zip(&p.velocity)
+            .flat_map(|(x, v)| x.iter().chain(v.iter())),
+    )
+}
+
+/// FNV-1a over the bits of the gas's face velocities and pressure: two
+/// builds that print one hash stepped the same bits.
+pub fn gas_state_hash(gas: &Gas) -> u64 {
+    bits_hash(gas.u.iter().flatten().chain(&gas.p))
+}
+
+/// Run `timed_main` inside a thread pool, as `granflow run` steps a scene:
+/// the parallel passes are then started from a worker of the pool, not
+/// injected into it from outside, which costs more per pass.
+pub fn in_pool(
+    timed_main: impl FnOnce() -> Result<(), Box<dyn std::error::Error>> + Send,
+) -> Result<(), Box<dyn std::error::Error>> {
+    rayon::ThreadPoolBuilder::new()
+        .build()?
+        .install(|| timed_main().map_err(|e| e.to_string()))?;
+    Ok(())
 }
 
 /// The engine's time by pass between two readings of its timers, in ms
