@@ -6,7 +6,9 @@
 //! settings) is applied `REPS` times to one fixed pseudo-random residual,
 //! and it prints the time per application and a checksum of the result
 //! (the same checksum from two builds means the same bits), and a hash of
-//! the gas's velocities and pressure after the window (likewise). Not part of
+//! the gas's velocities and pressure after the window (likewise). Last, the
+//! whole pressure solve (the CG and its passes) of `A x = A r` from zero,
+//! `REPS` times: its iterations, time per solve and a checksum. Not part of
 //! CI; the gas chapter's session-26 table was made with it, the build
 //! before and the build after run in turn.
 //!
@@ -103,6 +105,25 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "levels {:?}: preconditioner {:.3} ms an application, checksum {:e}",
         solver.level_cells(),
+        1e3 * each,
+        checksum
+    );
+    // The whole solve, CG passes and all: `A x = A r` from zero, to the
+    // scene's tolerances, `REPS` times.
+    let mut b = vec![0.0; n];
+    solver.fine_mut().apply(&r, &mut b);
+    let mut x = vec![0.0; n];
+    let mut report = Default::default();
+    let clock = Instant::now();
+    for _ in 0..reps {
+        x.iter_mut().for_each(|v| *v = 0.0);
+        report = solver.solve(&b, &mut x);
+    }
+    let each = clock.elapsed().as_secs_f64() / reps as f64;
+    let checksum: f64 = x.iter().enumerate().map(|(i, v)| v * (i % 7) as f64).sum();
+    println!(
+        "solve from zero: {} CG iterations, {:.3} ms a solve, checksum {:e}",
+        report.iterations,
         1e3 * each,
         checksum
     );

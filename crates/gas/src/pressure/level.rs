@@ -339,15 +339,38 @@ impl Level {
     /// `y = A p`.
     pub fn apply(&self, p: &[f64], y: &mut [f64]) {
         let plane = self.plane();
-        let n0 = self.n[0];
         y.par_chunks_mut(plane)
             .with_min_len(planes_per_job(plane))
             .enumerate()
-            .for_each(|(k, ys)| {
-                for (j, yr) in ys.chunks_exact_mut(n0).enumerate() {
-                    self.row_values(p, k * plane + j * n0, j, k, |i, v| yr[i] = v);
-                }
-            });
+            .for_each(|(k, ys)| self.apply_plane(p, k, ys));
+    }
+
+    /// `y = A p` and the product `p . y`, summed as the solver's `dot`
+    /// sums (per z-plane in cell order, each plane's sum taken as soon as
+    /// its rows are written, then the planes in order): the same bits as
+    /// [`Level::apply`] followed by that `dot`, with one pass over `p` and
+    /// `y` fewer. `parts` is a kept buffer for the per-plane sums.
+    pub(super) fn apply_dot(&self, p: &[f64], y: &mut [f64], parts: &mut Vec<f64>) -> f64 {
+        let plane = self.plane();
+        y.par_chunks_mut(plane)
+            .with_min_len(planes_per_job(plane))
+            .enumerate()
+            .map(|(k, ys)| {
+                self.apply_plane(p, k, ys);
+                let ps = &p[k * plane..k * plane + ys.len()];
+                ps.iter().zip(ys.iter()).map(|(a, b)| a * b).sum::<f64>()
+            })
+            .collect_into_vec(parts);
+        parts.iter().sum()
+    }
+
+    /// `(A p)` over z-plane `k` into `ys` (that plane of `y`).
+    #[inline(always)]
+    fn apply_plane(&self, p: &[f64], k: usize, ys: &mut [f64]) {
+        let (plane, n0) = (self.plane(), self.n[0]);
+        for (j, yr) in ys.chunks_exact_mut(n0).enumerate() {
+            self.row_values(p, k * plane + j * n0, j, k, |i, v| yr[i] = v);
+        }
     }
 
     /// One Gauss-Seidel pass over the cells of one colour (`(i+j+k) % 2`),
@@ -367,11 +390,35 @@ impl Level {
     ) {
         // The choice made once a pass, not once a cell.
         if w == 1.0 {
-            self.colour_sweep_as::<true>(p, b, tmp, colour, w);
+            self.colour_sweep_as::<true>(p, b, tmp, colour, w, None);
         } else {
-            self.colour_sweep_as::<false>(p, b, tmp, colour, w);
+            self.colour_sweep_as::<false>(p, b, tmp, colour, w, None);
         }
         std::mem::swap(p, tmp);
+    }
+
+    /// [`Level::colour_sweep`], and the product `b . p` of the right-hand
+    /// side with the swept values, summed as the solver's `dot` sums (per
+    /// z-plane in cell order, each plane's sum taken as soon as it is
+    /// swept, then the planes in order): the same bits as the sweep
+    /// followed by that `dot`, with one pass over both arrays fewer (the
+    /// V-cycle's last pass, whose `b` is the CG's residual). `parts` is a
+    /// kept buffer for the per-plane sums.
+    pub(super) fn colour_sweep_dot(
+        &self,
+        [p, tmp]: [&mut Vec<f64>; 2],
+        b: &[f64],
+        colour: usize,
+        w: f64,
+        parts: &mut Vec<f64>,
+    ) -> f64 {
+        if w == 1.0 {
+            self.colour_sweep_as::<true>(p, b, tmp, colour, w, Some(&mut *parts));
+        } else {
+            self.colour_sweep_as::<false>(p, b, tmp, colour, w, Some(&mut *parts));
+        }
+        std::mem::swap(p, tmp);
+        parts.iter().sum()
     }
 
     /// [`Level::colour_sweep`] from `p = 0` into `p`, which need not be
@@ -404,6 +451,7 @@ impl Level {
 
     /// [`Level::colour_sweep`] with Gauss-Seidel's update (`GS`) or the
     /// over-relaxed one, into `tmp`.
+    /// With `parts`, each plane's `b . tmp` goes into it, in plane order.
     fn colour_sweep_as<const GS: bool>(
         &self,
         p: &[f64],
@@ -411,15 +459,13 @@ impl Level {
         tmp: &mut [f64],
         colour: usize,
         w: f64,
+        parts: Option<&mut Vec<f64>>,
     ) {
         let plane = self.plane();
         let n = self.n;
         // The cells of one colour read only cells of the other: all of them
         // are updated from the present values, in parallel.
-        tmp.par_chunks_mut(plane)
-            .with_min_len(planes_per_job(plane))
-            .enumerate()
-            .for_each(|(k, ts)| {
+        let pass = |k: usize, ts: &mut [f64]| {
                 let len = n[0];
                 // p_c = (b + sum G p_nb) / diag
                 let update = |c: usize, i: usize, j: usize| {
@@ -460,7 +506,21 @@ impl Level {
                         i += 2;
                     }
                 }
-            });
+        };
+        let jobs = tmp
+            .par_chunks_mut(plane)
+            .with_min_len(planes_per_job(plane))
+            .enumerate();
+        match parts {
+            None => jobs.for_each(|(k, ts)| pass(k, ts)),
+            Some(parts) => jobs
+                .map(|(k, ts)| {
+                    pass(k, ts);
+                    let bs = &b[k * plane..k * plane + ts.len()];
+                    bs.iter().zip(ts.iter()).map(|(r, z)| r * z).sum::<f64>()
+                })
+                .collect_into_vec(parts),
+        }
     }
 
     /// The cells per axis of the next coarser level, or `None` if no axis
@@ -705,6 +765,40 @@ mod tests {
             lv.colour_sweep_from_zero(&mut held, &b, colour, w);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             prop_assert_eq!(bits(&held), bits(&zeros));
+        }
+
+        /// The fused products (`A p` with `p . A p`, a colour pass with
+        /// `b . p` after it) are the passes followed by the solver's `dot`,
+        /// bit for bit, values and products.
+        #[test]
+        fn fused_products_are_the_dot(
+            n0 in 1usize..7, n1 in 1usize..7, n2 in 1usize..7,
+            periodic in proptest::array::uniform3(any::<bool>()),
+            seed in any::<u64>(),
+            colour in 0usize..2,
+            w in prop_oneof![Just(1.0), 0.5f64..1.9],
+        ) {
+            let lv = random_level([n0, n1, n2], periodic, seed);
+            let other = random_level([n0, n1, n2], [false; 3], !seed);
+            let p: Vec<f64> = other.g_bc.iter().zip(&other.g[0]).map(|(a, b)| a - b).collect();
+            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let plane = lv.plane();
+            let mut parts = Vec::new();
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let mut y = vec![0.0; lv.len()];
+            lv.apply(&p, &mut y);
+            let want = crate::pressure::dot(&p, &y, plane, &mut parts);
+            let mut fused = vec![0.0; lv.len()];
+            let got = lv.apply_dot(&p, &mut fused, &mut parts);
+            prop_assert_eq!(bits(&fused), bits(&y));
+            prop_assert_eq!(got.to_bits(), want.to_bits());
+            let (mut swept, mut tmp) = (p.clone(), vec![0.0; lv.len()]);
+            lv.colour_sweep(&mut swept, &b, &mut tmp, colour, w);
+            let want = crate::pressure::dot(&b, &swept, plane, &mut parts);
+            let (mut fused, mut tmp) = (p.clone(), vec![0.0; lv.len()]);
+            let got = lv.colour_sweep_dot([&mut fused, &mut tmp], &b, colour, w, &mut parts);
+            prop_assert_eq!(bits(&fused), bits(&swept));
+            prop_assert_eq!(got.to_bits(), want.to_bits());
         }
 
         /// A level coarsened in place into one that held another level's

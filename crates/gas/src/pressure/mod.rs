@@ -151,6 +151,22 @@ fn smooth_from_zero(
     smooth(lv, [x, b, tmp], sweeps - 1, order, w);
 }
 
+/// [`smooth`] of at least one sweep, and `b . x` after it: its last pass
+/// by [`Level::colour_sweep_dot`], the same bits as smoothing and then
+/// taking the solver's `dot`.
+fn smooth_dot(
+    lv: &Level,
+    [x, b, tmp]: [&mut Vec<f64>; 3],
+    sweeps: usize,
+    order: [usize; 2],
+    w: f64,
+    parts: &mut Vec<f64>,
+) -> f64 {
+    smooth(lv, [x, b, tmp], sweeps - 1, order, w);
+    lv.colour_sweep(x, b, tmp, order[0], w);
+    lv.colour_sweep_dot([x, tmp], b, order[1], w, parts)
+}
+
 /// What a solve did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SolveReport {
@@ -318,7 +334,11 @@ impl PressureSolver {
         self.coarse.as_ref().map(|f| (f.unknowns(), f.nonzeros()))
     }
 
-    fn vcycle(&mut self, level: usize) {
+    /// One V-cycle on `level` from zero. With `dot` (asked of the finest
+    /// level only), its last pass also gives `b . x`, which is returned;
+    /// `None` where that pass is not a sweep (a direct coarsest level, no
+    /// sweeps) or the product was not asked for.
+    fn vcycle(&mut self, level: usize, dot: bool) -> Option<f64> {
         // work[level] = [x, b, tmp]
         let w = self.relaxation;
         // The aggregated levels stand below the finest one, which is then
@@ -335,7 +355,7 @@ impl PressureSolver {
                     smooth_from_zero(lv, [x, b, tmp], 10, [0, 1], w);
                     smooth(lv, [x, b, tmp], 10, [1, 0], w);
                 }
-                return;
+                return None;
             }
             smooth_from_zero(lv, [x, b, tmp], self.sweeps, [0, 1], w);
         }
@@ -349,16 +369,23 @@ impl PressureSolver {
             let [x, b, _] = &mut left[level];
             let coarse = &self.levels[level + 1];
             self.levels[level].restrict_residual(x, b, coarse, &mut right[0][1]);
-            self.vcycle(level + 1);
+            self.vcycle(level + 1, false);
             let (left, right) = self.work.split_at_mut(level + 1);
             let coarse = &self.levels[level + 1];
             self.levels[level].prolong_add(&right[0][0], coarse, &mut left[level][0]);
         }
         let [x, b, tmp] = &mut self.work[level];
-        smooth(&self.levels[level], [x, b, tmp], self.sweeps, [1, 0], w);
+        let lv = &self.levels[level];
+        if dot && self.sweeps > 0 {
+            return Some(smooth_dot(lv, [x, b, tmp], self.sweeps, [1, 0], w, &mut self.parts));
+        }
+        smooth(lv, [x, b, tmp], self.sweeps, [1, 0], w);
+        None
     }
 
-    fn precondition(&mut self) {
+    /// `z = M^-1 r`; with `dot`, also `r . z` where the multigrid's last
+    /// pass gives it (the same bits as [`dot`] after), else `None`.
+    fn precondition(&mut self, dot: bool) -> Option<f64> {
         match self.preconditioner {
             Preconditioner::Jacobi => {
                 let d = &self.levels[0].diag;
@@ -368,6 +395,7 @@ impl PressureSolver {
                     .zip(d.par_iter())
                     .with_min_len(CELLS_PER_JOB)
                     .for_each(|((z, r), d)| *z = r / d);
+                None
             }
             Preconditioner::Multigrid => {
                 // The residual is the finest level's right-hand side and
@@ -375,9 +403,10 @@ impl PressureSolver {
                 // copied (the V-cycle reads its right-hand side only and
                 // starts from zero).
                 std::mem::swap(&mut self.work[0][1], &mut self.r);
-                self.vcycle(0);
+                let rz = self.vcycle(0, dot);
                 std::mem::swap(&mut self.work[0][1], &mut self.r);
                 std::mem::swap(&mut self.work[0][0], &mut self.z);
+                rz
             }
         }
     }
@@ -387,8 +416,22 @@ impl PressureSolver {
     /// comparisons). `r` and `z` have the finest level's length.
     pub fn apply_preconditioner(&mut self, r: &[f64], z: &mut [f64]) {
         self.r.copy_from_slice(r);
-        self.precondition();
+        self.precondition(false);
         z.copy_from_slice(&self.z);
+    }
+
+    /// `z = M^-1 r` (its mean removed where the operator is `singular`)
+    /// and `r . z`: from the V-cycle's last pass where it gives it, else
+    /// by [`dot`] after (the same bits either way).
+    fn precondition_dot(&mut self, singular: bool) -> f64 {
+        if let Some(rz) = self.precondition(!singular) {
+            return rz;
+        }
+        if singular {
+            remove_mean(&mut self.z, &self.levels[0].active);
+        }
+        let plane = self.levels[0].plane();
+        dot(&self.r, &self.z, plane, &mut self.parts)
     }
 
     /// Solve `A x = b` from the initial guess in `x` (a warm start).
@@ -428,16 +471,11 @@ impl PressureSolver {
         let mut rnorm = dot(&self.r, &self.r, plane, &mut self.parts).sqrt();
         let mut it = 0;
         if rnorm > target {
-            self.precondition();
-            if singular {
-                remove_mean(&mut self.z, &self.levels[0].active);
-            }
+            let mut rz = self.precondition_dot(singular);
             self.d.copy_from_slice(&self.z);
-            let mut rz = dot(&self.r, &self.z, plane, &mut self.parts);
             while it < self.max_iterations {
                 it += 1;
-                self.levels[0].apply(&self.d, &mut self.q);
-                let dq = dot(&self.d, &self.q, plane, &mut self.parts);
+                let dq = self.levels[0].apply_dot(&self.d, &mut self.q, &mut self.parts);
                 if dq <= 0.0 {
                     break;
                 }
@@ -453,11 +491,7 @@ impl PressureSolver {
                 if rnorm <= target {
                     break;
                 }
-                self.precondition();
-                if singular {
-                    remove_mean(&mut self.z, &self.levels[0].active);
-                }
-                let rz_new = dot(&self.r, &self.z, plane, &mut self.parts);
+                let rz_new = self.precondition_dot(singular);
                 let beta = rz_new / rz;
                 rz = rz_new;
                 self.d
