@@ -10,6 +10,9 @@ use super::{CFL_NUMBER, Gas};
 use crate::boundary::Boundary;
 use crate::error::GasError;
 
+/// The fewest cells a parallel job of the CFL pass takes.
+const CFL_RUN: usize = 4096;
+
 impl Gas {
     /// The CFL and viscous numbers of the present field at step `dt`.
     pub fn stability_numbers(&self, dt: f64) -> (f64, f64) {
@@ -31,13 +34,21 @@ impl Gas {
             count += 1;
         }
         let axes = &limiting[..count];
+        // Each cell's face speeds times `1 / h` (a product, not a
+        // quotient: three divisions a cell were most of this pass, which
+        // runs twice a gas step; the number differs from the quotient's by
+        // an ulp or so, and only decides the sub-steps and the error), in
+        // jobs of whole runs of cells (the largest is the same in any
+        // order).
+        let inv_h = h.map(|v| 1.0 / v);
+        let s = self.mesh.stride();
         let cfl = self
             .compact
             .par_iter()
+            .with_min_len(CFL_RUN)
             .map(|&c| {
-                let s = self.mesh.stride();
                 axes.iter()
-                    .map(|&a| self.u[a][c].abs().max(self.u[a][c + s[a]].abs()) / h[a])
+                    .map(|&a| self.u[a][c].abs().max(self.u[a][c + s[a]].abs()) * inv_h[a])
                     .sum::<f64>()
             })
             .reduce(|| 0.0, f64::max)
