@@ -466,46 +466,46 @@ impl Level {
         // The cells of one colour read only cells of the other: all of them
         // are updated from the present values, in parallel.
         let pass = |k: usize, ts: &mut [f64]| {
-                let len = n[0];
-                // p_c = (b + sum G p_nb) / diag
-                let update = |c: usize, i: usize, j: usize| {
-                    if self.active[c] {
-                        let gs = (b[c] + self.neighbour_sum(p, c, [i, j, k])) * self.inv_diag[c];
-                        relaxed::<GS>(p[c], gs, w)
-                    } else {
-                        p[c]
-                    }
-                };
-                for (j, tr) in ts.chunks_exact_mut(len).enumerate() {
-                    let first = (colour + j + k) % 2;
-                    let base = k * plane + j * len;
-                    tr.copy_from_slice(&p[base..base + len]);
-                    if !self.interior_row(j, k) {
-                        for i in (first..len).step_by(2) {
-                            tr[i] = update(base + i, i, j);
-                        }
-                        continue;
-                    }
-                    // The faces' cells by the general path, the
-                    // interior's by the row view.
-                    if first == 0 {
-                        tr[0] = update(base, 0, j);
-                    }
-                    if (len - 1) % 2 == first {
-                        tr[len - 1] = update(base + len - 1, len - 1, j);
-                    }
-                    let v = RowView::new(self, p, base);
-                    let act = &self.active[base..base + len];
-                    let br = &b[base..base + len];
-                    let inv = &self.inv_diag[base..base + len];
-                    let mut i = 2 - first;
-                    while i + 1 < len {
-                        if act[i] {
-                            tr[i] = relaxed::<GS>(v.p[i], (br[i] + v.neighbour_sum(i)) * inv[i], w);
-                        }
-                        i += 2;
-                    }
+            let len = n[0];
+            // p_c = (b + sum G p_nb) / diag
+            let update = |c: usize, i: usize, j: usize| {
+                if self.active[c] {
+                    let gs = (b[c] + self.neighbour_sum(p, c, [i, j, k])) * self.inv_diag[c];
+                    relaxed::<GS>(p[c], gs, w)
+                } else {
+                    p[c]
                 }
+            };
+            for (j, tr) in ts.chunks_exact_mut(len).enumerate() {
+                let first = (colour + j + k) % 2;
+                let base = k * plane + j * len;
+                tr.copy_from_slice(&p[base..base + len]);
+                if !self.interior_row(j, k) {
+                    for i in (first..len).step_by(2) {
+                        tr[i] = update(base + i, i, j);
+                    }
+                    continue;
+                }
+                // The faces' cells by the general path, the
+                // interior's by the row view.
+                if first == 0 {
+                    tr[0] = update(base, 0, j);
+                }
+                if (len - 1) % 2 == first {
+                    tr[len - 1] = update(base + len - 1, len - 1, j);
+                }
+                let v = RowView::new(self, p, base);
+                let act = &self.active[base..base + len];
+                let br = &b[base..base + len];
+                let inv = &self.inv_diag[base..base + len];
+                let mut i = 2 - first;
+                while i + 1 < len {
+                    if act[i] {
+                        tr[i] = relaxed::<GS>(v.p[i], (br[i] + v.neighbour_sum(i)) * inv[i], w);
+                    }
+                    i += 2;
+                }
+            }
         };
         let jobs = tmp
             .par_chunks_mut(plane)

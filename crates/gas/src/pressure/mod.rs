@@ -377,7 +377,14 @@ impl PressureSolver {
         let [x, b, tmp] = &mut self.work[level];
         let lv = &self.levels[level];
         if dot && self.sweeps > 0 {
-            return Some(smooth_dot(lv, [x, b, tmp], self.sweeps, [1, 0], w, &mut self.parts));
+            return Some(smooth_dot(
+                lv,
+                [x, b, tmp],
+                self.sweeps,
+                [1, 0],
+                w,
+                &mut self.parts,
+            ));
         }
         smooth(lv, [x, b, tmp], self.sweeps, [1, 0], w);
         None
