@@ -388,11 +388,25 @@ impl Level {
         colour: usize,
         w: f64,
     ) {
-        // The choice made once a pass, not once a cell.
+        self.colour_pass(p, b, tmp, colour, w, None);
+    }
+
+    /// The pass of [`Level::colour_sweep`] into `tmp`, then the arrays
+    /// swapped, with each plane's `b . p` into `parts` if given; the choice
+    /// of update made once a pass, not once a cell.
+    fn colour_pass(
+        &self,
+        p: &mut Vec<f64>,
+        b: &[f64],
+        tmp: &mut Vec<f64>,
+        colour: usize,
+        w: f64,
+        parts: Option<&mut Vec<f64>>,
+    ) {
         if w == 1.0 {
-            self.colour_sweep_as::<true>(p, b, tmp, colour, w, None);
+            self.colour_sweep_as::<true>(p, b, tmp, colour, w, parts);
         } else {
-            self.colour_sweep_as::<false>(p, b, tmp, colour, w, None);
+            self.colour_sweep_as::<false>(p, b, tmp, colour, w, parts);
         }
         std::mem::swap(p, tmp);
     }
@@ -412,12 +426,7 @@ impl Level {
         w: f64,
         parts: &mut Vec<f64>,
     ) -> f64 {
-        if w == 1.0 {
-            self.colour_sweep_as::<true>(p, b, tmp, colour, w, Some(&mut *parts));
-        } else {
-            self.colour_sweep_as::<false>(p, b, tmp, colour, w, Some(&mut *parts));
-        }
-        std::mem::swap(p, tmp);
+        self.colour_pass(p, b, tmp, colour, w, Some(&mut *parts));
         parts.iter().sum()
     }
 
@@ -675,6 +684,28 @@ mod tests {
         lv
     }
 
+    /// Two fields from another random level's arrays: the values `p` and
+    /// the right-hand side `b` the tests pass.
+    fn fields(other: &Level) -> (Vec<f64>, Vec<f64>) {
+        let p = other
+            .g_bc
+            .iter()
+            .zip(&other.g[0])
+            .map(|(a, b)| a - b)
+            .collect();
+        let b = other.g[1]
+            .iter()
+            .zip(&other.g[2])
+            .map(|(a, b)| a - b)
+            .collect();
+        (p, b)
+    }
+
+    /// The bits of each value, to compare arrays exactly.
+    fn bits(v: &[f64]) -> Vec<u64> {
+        v.iter().map(|x| x.to_bits()).collect()
+    }
+
     /// The neighbours of cell `c` with their link conductances, by the
     /// definition (each link stored at its lower cell, periodic wraps).
     fn links(lv: &Level, c: usize) -> Vec<(usize, f64)> {
@@ -710,8 +741,7 @@ mod tests {
             let lv = random_level(n, periodic, seed);
             let len = lv.len();
             let other = random_level(n, [false; 3], seed ^ 0x5555);
-            let p: Vec<f64> = other.g_bc.iter().zip(&other.g[0]).map(|(a, b)| a - b).collect();
-            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let (p, b) = fields(&other);
             let mut y = vec![0.0; len];
             lv.apply(&p, &mut y);
             for c in 0..len {
@@ -757,13 +787,12 @@ mod tests {
         ) {
             let lv = random_level([n0, n1, n2], periodic, seed);
             let other = random_level([n0, n1, n2], [false; 3], !seed);
-            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let (_, b) = fields(&other);
             let mut zeros = vec![0.0; lv.len()];
             let mut tmp = vec![0.0; lv.len()];
             lv.colour_sweep(&mut zeros, &b, &mut tmp, colour, w);
             let mut held = other.g[0].clone();
             lv.colour_sweep_from_zero(&mut held, &b, colour, w);
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             prop_assert_eq!(bits(&held), bits(&zeros));
         }
 
@@ -780,11 +809,9 @@ mod tests {
         ) {
             let lv = random_level([n0, n1, n2], periodic, seed);
             let other = random_level([n0, n1, n2], [false; 3], !seed);
-            let p: Vec<f64> = other.g_bc.iter().zip(&other.g[0]).map(|(a, b)| a - b).collect();
-            let b: Vec<f64> = other.g[1].iter().zip(&other.g[2]).map(|(a, b)| a - b).collect();
+            let (p, b) = fields(&other);
             let plane = lv.plane();
             let mut parts = Vec::new();
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             let mut y = vec![0.0; lv.len()];
             lv.apply(&p, &mut y);
             let want = crate::pressure::dot(&p, &y, plane, &mut parts);
@@ -815,7 +842,6 @@ mod tests {
             let mut reused = random_level(n, periodic, !seed).coarsen().expect("coarser");
             fine.coarsen_into(&mut reused);
             let fresh = fine.coarsen().expect("coarser");
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             for a in 0..3 {
                 prop_assert_eq!(bits(&reused.g[a]), bits(&fresh.g[a]));
             }
