@@ -7,13 +7,23 @@
 //! mapping, damping sampled at the step, as its `hertz` model does).
 //! Threads: RAYON_NUM_THREADS.
 //!
-//! `cargo run --release --example dem_poured_bed_timing -- BED.txt BOX_SIDE STEPS`
+//! `cargo run --release --example dem_poured_bed_timing -- BED.txt BOX_SIDE STEPS [MODEL]`
+//!
+//! MODEL is `liggghts-like` (the default, as above), `default` (granflow's
+//! own damping: the no-attraction mapping, step-averaged) or
+//! `frictionless`: the liggghts-like model with mu = 0, so no tangential
+//! spring, history, Coulomb test or torque. Its time bounds from below
+//! what any change to the tangential law could give on this bed: the same
+//! pair list, kinematics, normal law, walls, sums and integration remain.
+//! (Without friction the bed slumps: it keeps about 91 % of its contacts
+//! over 1,000 steps and 65 % over 5,000, so time it over the first
+//! 1,000.)
 
 #[path = "engine_timing/mod.rs"]
 mod engine_timing;
 
 use granflow_contact::{
-    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, WallMaterial,
+    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, TangentialModel, WallMaterial,
 };
 use granflow_dem::{Dem, DemConfig, Leaving, Particles};
 use granflow_walls::{Primitive, Wall, WallSet};
@@ -63,11 +73,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     cfg.gravity = Vector3::new(0.0, 0.0, -9.81);
     cfg.wall = WallMaterial::Elastic(material);
     cfg.leaving = Leaving::Error;
+    let model = args.get(4).map_or("liggghts-like", |s| s.as_str());
     let mut spec = ContactSpec::hertz_mindlin(0.8, 0.1);
-    let liggghts_like = args.get(4).is_none_or(|s| s != "default");
-    if liggghts_like {
-        spec.mapping = DampingMapping::Tsuji;
-        spec.damping_quadrature = DampingQuadrature::Pointwise;
+    match model {
+        "liggghts-like" => {
+            spec.mapping = DampingMapping::Tsuji;
+            spec.damping_quadrature = DampingQuadrature::Pointwise;
+        }
+        "default" => {}
+        "frictionless" => {
+            spec = ContactSpec::hertz_mindlin(0.8, 0.0);
+            spec.tangential = TangentialModel::Frictionless;
+            spec.tangential_damping = false;
+            spec.mapping = DampingMapping::Tsuji;
+            spec.damping_quadrature = DampingQuadrature::Pointwise;
+        }
+        other => {
+            return Err(format!(
+                "MODEL {other:?}: expected liggghts-like, default or frictionless"
+            )
+            .into());
+        }
     }
     let mut dem = Dem::new(p, walls, ContactModel::new(spec)?, cfg)?;
     dem.run(100)?;
@@ -83,11 +109,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         dem.stats().contacts,
         dem.stats().pairs,
         dem.stats().rebuilds,
-        if liggghts_like {
-            "liggghts-like"
-        } else {
-            "default"
-        }
+        model
     );
     // The split by pass (the engine's own timers), on stderr so that the
     // peer script's one line stays as it is.

@@ -9,7 +9,9 @@
 # once (kept, gzip-compressed, in benches/peers/beds/ and unpacked into target/peer-beds/) and loaded into granflow
 # (examples/dem_poured_bed_timing.rs). Both then time STEPS steps of Hertz
 # with tangential history, dt 2e-6 s, skin 0.6 mm, gravity.
-# Prints particle-steps per second of both and the ratio granflow / LIGGGHTS.
+# Prints particle-steps per second of both and the ratio granflow / LIGGGHTS,
+# then a bound: granflow on the same bed without friction, which no change
+# to the tangential law's arithmetic can beat.
 #
 #   bash benches/peers/liggghts_poured_bed.sh [N] [L] [STEPS]
 #   (defaults: 10000 0.1 5000; the issue's second bed: 45000 0.2)
@@ -121,4 +123,14 @@ for p in 1 2; do
   echo "cores $p: LIGGGHTS $natoms atoms ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
   echo "cores $p: $gf_line"
   echo "cores $p: ratio granflow / LIGGGHTS = $(python3 -c "print(f'{$gf/$lig:.2f}')")"
+  # The bound: the same bed without friction (no tangential spring, history
+  # or torque), over its first 1,000 steps (without friction the bed slumps
+  # and loses contacts: about 9 % of them by then). Its ratio is the most
+  # any change to the tangential law could give (against LIGGGHTS's full
+  # model).
+  bsteps=$(( steps < 1000 ? steps : 1000 ))
+  b_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_poured_bed_timing "$bed" "$side" "$bsteps" frictionless)
+  b=$(echo "$b_line" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}')
+  echo "cores $p: bound, $b_line"
+  echo "cores $p: bound ratio granflow (no friction) / LIGGGHTS = $(python3 -c "print(f'{$b/$lig:.2f}')")"
 done
