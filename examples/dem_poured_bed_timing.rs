@@ -74,26 +74,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     cfg.wall = WallMaterial::Elastic(material);
     cfg.leaving = Leaving::Error;
     let model = args.get(4).map_or("liggghts-like", |s| s.as_str());
+    if !matches!(model, "liggghts-like" | "default" | "frictionless") {
+        return Err(
+            format!("MODEL {model:?}: expected liggghts-like, default or frictionless").into(),
+        );
+    }
     let mut spec = ContactSpec::hertz_mindlin(0.8, 0.1);
-    match model {
-        "liggghts-like" => {
-            spec.mapping = DampingMapping::Tsuji;
-            spec.damping_quadrature = DampingQuadrature::Pointwise;
-        }
-        "default" => {}
-        "frictionless" => {
-            spec = ContactSpec::hertz_mindlin(0.8, 0.0);
-            spec.tangential = TangentialModel::Frictionless;
-            spec.tangential_damping = false;
-            spec.mapping = DampingMapping::Tsuji;
-            spec.damping_quadrature = DampingQuadrature::Pointwise;
-        }
-        other => {
-            return Err(format!(
-                "MODEL {other:?}: expected liggghts-like, default or frictionless"
-            )
-            .into());
-        }
+    if model != "default" {
+        spec.mapping = DampingMapping::Tsuji;
+        spec.damping_quadrature = DampingQuadrature::Pointwise;
+    }
+    if model == "frictionless" {
+        spec.friction = 0.0;
+        spec.tangential = TangentialModel::Frictionless;
+        spec.tangential_damping = false;
     }
     let mut dem = Dem::new(p, walls, ContactModel::new(spec)?, cfg)?;
     dem.run(100)?;

@@ -116,10 +116,13 @@ rate_l() { # procs -> particle-steps/s
   (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.time -log none -echo none -screen "screen.$1" >/dev/null 2>&1)
   awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} END {printf "%.4e %d %s\n", n*s/t, n, t}' "$work/screen.$1"
 }
+rate_g() { # granflow's line -> its particle-steps/s
+  echo "$1" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}'
+}
 for p in 1 2; do
   read -r lig natoms lt < <(rate_l "$p")
   gf_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_poured_bed_timing "$bed" "$side" "$steps")
-  gf=$(echo "$gf_line" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}')
+  gf=$(rate_g "$gf_line")
   echo "cores $p: LIGGGHTS $natoms atoms ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
   echo "cores $p: $gf_line"
   echo "cores $p: ratio granflow / LIGGGHTS = $(python3 -c "print(f'{$gf/$lig:.2f}')")"
@@ -130,7 +133,7 @@ for p in 1 2; do
   # model).
   bsteps=$(( steps < 1000 ? steps : 1000 ))
   b_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_poured_bed_timing "$bed" "$side" "$bsteps" frictionless)
-  b=$(echo "$b_line" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}')
+  b=$(rate_g "$b_line")
   echo "cores $p: bound, $b_line"
   echo "cores $p: bound ratio granflow (no friction) / LIGGGHTS = $(python3 -c "print(f'{$b/$lig:.2f}')")"
 done
