@@ -7,10 +7,10 @@
 # of the pair pass, with each build's state hash (equal hashes: the two
 # builds give the same bits).
 #
-#   cargo build --release --example dem_poured_bed_timing
-#   cp target/release/examples/dem_poured_bed_timing /tmp/engine_a
+#   bash benches/bench_bin.sh dem_poured_bed_timing   # prints BIN
+#   cp BIN /tmp/engine_a
 #   (change the engine, build again)
-#   bash benches/engine_ab.sh /tmp/engine_a target/release/examples/dem_poured_bed_timing [MODE] [ROUNDS] [STEPS]
+#   bash benches/engine_ab.sh /tmp/engine_a "$(bash benches/bench_bin.sh dem_poured_bed_timing)" [MODE] [ROUNDS] [STEPS]
 #
 # MODE: liggghts (the peer script's contact configuration, the default)
 # or default (granflow's damping quadrature). Needs two cores and taskset.

@@ -9,12 +9,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 steps=${1:-30}
-cargo build --release -p granflow-gas --example gas_bed_timing -q
+gas_bin=$(cargo bench -q -p granflow-gas --no-run --bench gas_bed_timing --message-format=json 2>/dev/null | python3 -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "gas_bed_timing"][-1])')
 for n in 20 25 30 35 37; do
   for pre in multigrid jacobi; do
     for t in 1 2; do
       printf "%-9s " "$pre"
-      RAYON_NUM_THREADS=$t target/release/examples/gas_bed_timing "$n" "$n" $((3 * n)) "$steps" "$pre"
+      RAYON_NUM_THREADS=$t "$gas_bin" "$n" "$n" $((3 * n)) "$steps" "$pre"
     done
   done
 done

@@ -16,7 +16,7 @@
 //! iterations and sub-steps, and a hash of the gas's velocities and
 //! pressure (the same hash from two builds means the same bits).
 
-#[path = "engine_timing/mod.rs"]
+#[path = "../benches/engine_timing/mod.rs"]
 mod engine_timing;
 
 use granflow_contact::{ContactModel, ContactSpec, WallMaterial};

@@ -4,6 +4,8 @@
 //! hand.
 //!
 //! `cargo run --release --example contact_worked_numbers`
+//!
+//! Takes about a second: 64 pair impacts through the contact harness on 2 cores.
 
 use granflow_contact::{
     ContactModel, ContactSpec, DampingMapping, Hertz, MindlinNoSlip, NormalLaw, NormalShape,

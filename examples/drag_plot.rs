@@ -3,6 +3,8 @@
 //! air, written as a PNG (temporary file, then rename).
 //!
 //! `cargo run --release --example drag_plot -- book/src/generated/drag_beta.png`
+//!
+//! Takes well under a second on 2 cores.
 
 use granflow_drag::{DragLaw, Slip};
 use plotters::prelude::*;

@@ -2,6 +2,8 @@
 //! in dry air at 75 deg C (properties from granflow-psychro), as markdown.
 //!
 //! `cargo run --release --example drag_worked_numbers`
+//!
+//! Takes well under a second on 2 cores.
 
 use granflow_drag::correlations::{self, Suspension};
 use granflow_drag::{Convention, DragLaw, SingleSphere, Slip};

@@ -5,6 +5,8 @@
 //! Wen-Yu's u_mf marked; a PNG (temporary file, then rename).
 //!
 //! `granflow verify fluidization-curve --json | cargo run --release --example fluidization_plot -- OUT.png`
+//!
+//! Takes under a second for the plot (the `verify fluidization-curve` it reads takes a few minutes) on 2 cores.
 
 use granflow_drag::correlations::{
     Suspension, ergun_pressure_gradient, minimum_fluidization_wen_yu,

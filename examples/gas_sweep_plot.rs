@@ -4,6 +4,8 @@
 //! on standard input, written as a PNG (temporary file, then rename).
 //!
 //! `granflow verify poiseuille scalar-advection-diffusion --sweep --json | cargo run --release --example gas_sweep_plot -- OUT.png`
+//!
+//! Takes under a second for the plot (the `verify --sweep` it reads takes about a minute) on 2 cores.
 
 use plotters::prelude::*;
 use std::io::Read;

@@ -8,6 +8,8 @@
 //! `cargo run --release --example heat_run_report -- RUN_DIR [TIMES...]`
 //! (TIMES in s of the run, default 1 2 5 10 15 20 25 30; those past the
 //! last row are left out).
+//!
+//! Takes under a second on 2 cores.
 
 use std::collections::BTreeMap;
 use std::path::Path;

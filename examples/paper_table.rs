@@ -6,6 +6,8 @@
 //! `cargo run --release --example paper_table -- LABEL WURSTER.summary.json TOP_SPRAY.summary.json [LABEL W T ...]`
 //!
 //! A summary given as `-` is a run not made yet: its cells read "not run".
+//!
+//! Takes well under a second on 2 cores.
 
 use serde_json::Value;
 
@@ -34,9 +36,9 @@ fn pct(x: f64) -> String {
     format!("{:.1} %", x * 1e2)
 }
 
-/// A run's wall time (s): its process's, or for a run continued over
-/// several stretches from checkpoints, the sum of its stage timers, which
-/// the checkpoints carry from stretch to stretch (the larger of the two).
+/// A run's wall time (s): its process's, or for a run continued from
+/// checkpoints, the sum of its stage timers, which the checkpoints carry
+/// from one restart to the next (the larger of the two).
 fn wall(v: &Value) -> Option<f64> {
     let stages: f64 = v
         .get("stage_wall_s")

@@ -3,6 +3,8 @@
 //! (0.1 mm) and spray rate (5e-5 kg/s), as markdown tables.
 //!
 //! `cargo run --release --example psychro_worked_numbers`
+//!
+//! Takes well under a second on 2 cores.
 
 use granflow_psychro::properties as props;
 use granflow_psychro::*;

@@ -3,6 +3,8 @@
 //! them.
 //!
 //! `cargo run --release --example run_summary_table -- A.summary.json [B.summary.json ...]`
+//!
+//! Takes well under a second on 2 cores.
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let files: Vec<String> = std::env::args().skip(1).collect();

@@ -4,6 +4,8 @@
 //! with each run's changed keys and wall time.
 //!
 //! `cargo run --release --example sensitivity_table -- LABEL A.summary.json [LABEL B.summary.json ...]`
+//!
+//! Takes well under a second on 2 cores.
 
 use serde_json::Value;
 

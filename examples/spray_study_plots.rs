@@ -7,6 +7,8 @@
 //! plots were switched off.
 //!
 //! `cargo run --release --example spray_study_plots -- RUN_DIR PREFIX`
+//!
+//! Takes a few seconds on 2 cores.
 
 use std::path::Path;
 

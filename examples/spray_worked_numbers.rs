@@ -4,6 +4,8 @@
 //! levels, one 3 mm particle on the axis in the middle of each.
 //!
 //! `cargo run --release --example spray_worked_numbers`
+//!
+//! Takes well under a second on 2 cores.
 
 use granflow_spray::*;
 use nalgebra::Vector3;

@@ -10,7 +10,7 @@ window's end, the mean speed in the zone and the wall time spent.
 RUN_DIR holds `timeseries.csv` and `scene.resolved.toml` (for the
 start-up); WINDOW_S defaults to 0.5. The wall time is summed over the rows'
 increments of `wall_s`, which starts again from 0 at each restart of a run
-continued over stretches (a negative increment is a restart and counts 0).
+continued from checkpoints (a negative increment is a restart and counts 0).
 """
 
 import csv

@@ -16,7 +16,7 @@
 #            pressure solve's relative tolerance 1e-8, the default until
 #            2026-12-17, for 1e-6), each SPAN s
 #            from the same state;
-# then the table of the windows (examples/fork_window.rs) as ROOT/windows.md.
+# then the table of the windows (benches/fork_window.rs) as ROOT/windows.md.
 # Each run's log is ROOT/NAME.log. The runs go one after another (a second
 # job on this 2-core machine halves the first).
 set -euo pipefail
@@ -27,7 +27,8 @@ t0=${3:?statistics time at the checkpoint (s)}
 span=${4:?window (s)}
 root=${5:?output root}
 mkdir -p "$root"
-cargo build --release -q --bin granflow --example fork_window
+cargo build --release -q --bin granflow
+fw_bin=$(bash benches/bench_bin.sh fork_window)
 bin=target/release/granflow
 t1=$(python3 -c "print($t0 + $span)")
 t2=$(python3 -c "print($t0 + 2 * $span)")
@@ -55,7 +56,7 @@ run base2 "$scene" "$t2" "$root/base/checkpoint.ckpt"
 for v in dt4 ptol8 beetstra centre; do
   run "$v" "$root/$v.toml" "$t1" "$ckpt" --fork
 done
-target/release/examples/fork_window \
+"$fw_bin" \
   "base" "$root/start" "$root/base" \
   "base, the next window" "$root/base" "$root/base2" \
   "DEM step 4e-6 s" "$root/start" "$root/dt4" \

@@ -1,9 +1,12 @@
 //! `granflow check SCENE`: what a scene implies, without running it: the
 //! contact time scales and the time step's margin, the fluidization
 //! velocities, the apparatus's flows, the mesh, the memory it needs and a
-//! wall-time estimate from a short timed probe of the poured batch.
+//! wall-time range from timed probes: of the scene's own checkpointed
+//! state where one is given (a fluidized bed, as the run steps it), else
+//! of the poured batch. One function per thing it derives.
 
 use std::fmt::Write as _;
+use std::path::Path;
 use std::time::Instant;
 
 use granflow_contact::{PairProperties, Sphere, hertz_impact, rayleigh_time_step};
@@ -34,26 +37,23 @@ fn machine_memory() -> Option<f64> {
     Some(kb * 1024.0)
 }
 
-/// The derived values of `scene` as text; with `probe`, a timed run of a
-/// few DEM and gas steps on the poured batch estimates the wall time. A
-/// scene that needs more memory than the machine has is an error.
-pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
+/// Rounds of the timed probe: the estimate is printed as the range over
+/// them (this machine is shared; one round is no estimate).
+pub const PROBE_ROUNDS: usize = 3;
+
+/// Mach number of the nozzle's exit above which `check` warns that the
+/// jet's incompressible momentum source stands in for a compressible jet
+/// (the usual limit of incompressible flow; above Mach 1 the scene is
+/// refused).
+pub const MACH_WARNING: f64 = 0.3;
+
+/// The derived values of `scene` as text; with `probe`, timed rounds of a
+/// few DEM and gas steps estimate the wall time, on the state of
+/// `checkpoint` where one is given (a run's checkpoint of this scene),
+/// else on the poured batch. A scene that needs more memory than the
+/// machine has is an error.
+pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<String, SceneError> {
     let mut o = String::new();
-    let m = &scene.material;
-    let material = granflow_contact::Material::from_shear_modulus(m.shear_modulus, m.poisson_ratio)
-        .map_err(|e| SceneError::physics("material", e))?;
-    let d = scene.max_diameter();
-    let dmin = scene
-        .sizes()
-        .iter()
-        .map(|s| s[0])
-        .fold(f64::INFINITY, f64::min);
-    let small = Sphere::new(0.5 * dmin, scene.particles.density, material)
-        .map_err(|e| SceneError::physics("particles", e))?;
-    let ray = rayleigh_time_step(&small);
-    let pair = PairProperties::particle_particle(&small, &small);
-    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
-    let dt = scene.scene.dem_dt;
     let _ = writeln!(
         o,
         "scene {} ({}), {} particles, batch {:.4} kg",
@@ -62,6 +62,53 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         scene.particles.count,
         scene.batch_mass()
     );
+    contact_section(scene, &mut o)?;
+    time_step_table(scene, &mut o)?;
+    let app = Apparatus::build(scene)?;
+    gas_section(scene, &app, &mut o)?;
+    if scene.heat.enabled {
+        heat_section(scene, &mut o);
+    }
+    mesh_section(scene, &app, &mut o);
+    memory_section(scene, &app, &mut o)?;
+    let steps = (scene.scene.startup + scene.scene.duration) / scene.scene.dem_dt;
+    let _ = writeln!(
+        o,
+        "run: {:.3e} DEM steps, {:.3e} gas steps, {:.3e} particle-steps",
+        steps,
+        steps / scene.interval() as f64,
+        steps * scene.particles.count as f64
+    );
+    if probe {
+        match checkpoint {
+            Some(path) => probe_checkpoint(scene, path, &mut o)?,
+            None => probe_poured(scene, &mut o)?,
+        }
+    }
+    Ok(o)
+}
+
+/// The smallest particle of the scene as a contact sphere.
+fn smallest_sphere(scene: &Scene) -> Result<Sphere, SceneError> {
+    let m = &scene.material;
+    let material = granflow_contact::Material::from_shear_modulus(m.shear_modulus, m.poisson_ratio)
+        .map_err(|e| SceneError::physics("material", e))?;
+    let dmin = scene
+        .sizes()
+        .iter()
+        .map(|s| s[0])
+        .fold(f64::INFINITY, f64::min);
+    Sphere::new(0.5 * dmin, scene.particles.density, material)
+        .map_err(|e| SceneError::physics("particles", e))
+}
+
+/// The Rayleigh step and the Hertz contact at [`IMPACT_SPEED`].
+fn contact_section(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
+    let small = smallest_sphere(scene)?;
+    let ray = rayleigh_time_step(&small);
+    let pair = PairProperties::particle_particle(&small, &small);
+    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
+    let dt = scene.scene.dem_dt;
     let _ = writeln!(o, "contact:");
     let _ = writeln!(
         o,
@@ -74,8 +121,19 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         hz.duration,
         hz.duration / dt,
         hz.max_overlap,
-        100.0 * hz.max_overlap / dmin
+        100.0 * hz.max_overlap / (2.0 * small.radius())
     );
+    Ok(())
+}
+
+/// The restitution achieved at four DEM steps, through the contact
+/// harness (worst of four contact phases at 1 and 11 m/s).
+fn time_step_table(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
+    let m = &scene.material;
+    let small = smallest_sphere(scene)?;
+    let ray = rayleigh_time_step(&small);
+    let pair = PairProperties::particle_particle(&small, &small);
+    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
     let _ = writeln!(
         o,
         "  time step choice (the paper's particles: restitution achieved in a pair impact through the contact harness, worst of four contact phases, against the requested {}):",
@@ -123,11 +181,16 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             }
         );
     }
-    let app = Apparatus::build(scene)?;
+    Ok(())
+}
+
+/// The gas, its fluidization velocities, the plate zones and the nozzle
+/// (with a warning above [`MACH_WARNING`]).
+fn gas_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), SceneError> {
     let rho = app.gas_density;
     let mu = apparatus::gas_viscosity(scene)?;
     let s = Suspension {
-        diameter: d,
+        diameter: scene.max_diameter(),
         particle_density: scene.particles.density,
         gas_density: rho,
         viscosity: mu,
@@ -160,9 +223,10 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             z.porosity
         );
     }
+    let mach = app.nozzle.exit_velocity / scene.nozzle_sound_speed();
     let _ = writeln!(
         o,
-        "  plate flow               {:.5} m3/s ({:.1} m3/h); nozzle {:.3e} m3/s ({:.2} m3/h) at {:.1} m/s, thrust {:.4} N over {} cells",
+        "  plate flow               {:.5} m3/s ({:.1} m3/h); nozzle {:.3e} m3/s ({:.2} m3/h) at {:.1} m/s (Mach {mach:.2}), thrust {:.4} N over {} cells",
         app.plate_flow(),
         app.plate_flow() * 3600.0,
         app.nozzle.flow,
@@ -171,34 +235,50 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         app.nozzle.thrust,
         app.nozzle.momentum_cells.len()
     );
-    if scene.heat.enabled {
-        let hs = &scene.heat;
-        let tau = scene.gas_relaxation_time();
+    if mach > MACH_WARNING {
         let _ = writeln!(
             o,
-            "heat: inlet air {:.2} K, Y {:.4} kg/kg; film {:.1e} m, suspension {:.2e} kg/s at {:.2} K ({:.0} % solids); {:?}; exchange every {} gas step(s) = {:.2e} s, {:.2} of the gas's relaxation time in a packed bed ({tau:.3e} s; above 1 is refused)",
-            scene.gas.temperature,
-            hs.humidity,
-            hs.film_thickness,
-            scene.spray.suspension_rate,
-            hs.suspension_temperature,
-            100.0 * hs.solids_fraction,
-            hs.correlation,
-            hs.exchange_every,
-            hs.exchange_every as f64 * scene.scene.gas_dt,
-            hs.exchange_every as f64 * scene.scene.gas_dt / tau
+            "  warning: the nozzle's exit is at Mach {mach:.2} (above {MACH_WARNING}): the jet enters as an incompressible momentum source ({:.4} N), which stands in for a compressible jet; its expansion near the tip is not modelled",
+            app.nozzle.thrust
         );
-        let walls = if hs.wall_coefficient > 0.0 {
-            format!(
-                "{} W/(m2 K) to {:.2} K",
-                hs.wall_coefficient,
-                hs.wall_temperature.unwrap_or(scene.gas.temperature)
-            )
-        } else {
-            "adiabatic".to_string()
-        };
-        let _ = writeln!(o, "  walls {walls}");
     }
+    Ok(())
+}
+
+/// Heat and mass transfer: inlet, film, suspension, exchange interval and
+/// walls.
+fn heat_section(scene: &Scene, o: &mut String) {
+    let hs = &scene.heat;
+    let tau = scene.gas_relaxation_time();
+    let _ = writeln!(
+        o,
+        "heat: inlet air {:.2} K, Y {:.4} kg/kg; film {:.1e} m, suspension {:.2e} kg/s at {:.2} K ({:.0} % solids); {:?}; exchange every {} gas step(s) = {:.2e} s, {:.2} of the gas's relaxation time in a packed bed ({tau:.3e} s; above 1 is refused)",
+        scene.gas.temperature,
+        hs.humidity,
+        hs.film_thickness,
+        scene.spray.suspension_rate,
+        hs.suspension_temperature,
+        100.0 * hs.solids_fraction,
+        hs.correlation,
+        hs.exchange_every,
+        hs.exchange_every as f64 * scene.scene.gas_dt,
+        hs.exchange_every as f64 * scene.scene.gas_dt / tau
+    );
+    let walls = if hs.wall_coefficient > 0.0 {
+        format!(
+            "{} W/(m2 K) to {:.2} K",
+            hs.wall_coefficient,
+            hs.wall_temperature.unwrap_or(scene.gas.temperature)
+        )
+    } else {
+        "adiabatic".to_string()
+    };
+    let _ = writeln!(o, "  walls {walls}");
+}
+
+/// The gas mesh and the draft tube's cells.
+fn mesh_section(scene: &Scene, app: &Apparatus, o: &mut String) {
+    let d = scene.max_diameter();
     let mesh = &app.mesh;
     let n = mesh.n();
     let h = mesh.h();
@@ -229,8 +309,12 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             2.0 * t.inner / h.x
         );
     }
-    let bytes =
-        scene.particles.count as f64 * BYTES_PER_PARTICLE + mesh.cells() as f64 * BYTES_PER_CELL;
+}
+
+/// The memory the run needs, refused above 80 % of this machine's.
+fn memory_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), SceneError> {
+    let bytes = scene.particles.count as f64 * BYTES_PER_PARTICLE
+        + app.mesh.cells() as f64 * BYTES_PER_CELL;
     let have = machine_memory();
     let _ = writeln!(
         o,
@@ -254,17 +338,42 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             ),
         ));
     }
+    Ok(())
+}
+
+/// Seconds as `S s (H h)`.
+fn wall(s: f64) -> String {
+    format!("{s:.0} s ({:.2} h)", s / 3600.0)
+}
+
+/// The lowest and highest of `v`.
+fn span(v: &[f64]) -> (f64, f64) {
+    v.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        })
+}
+
+/// The probe of the poured, loose batch (no checkpoint given): per round,
+/// 200 DEM steps and three coupled gas steps; the run's wall time from
+/// each round's rates, as the range over the rounds.
+fn probe_poured(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
+    let dt = scene.scene.dem_dt;
     let steps = (scene.scene.startup + scene.scene.duration) / dt;
-    let _ = writeln!(
-        o,
-        "run: {:.3e} DEM steps, {:.3e} gas steps, {:.3e} particle-steps",
-        steps,
-        steps / scene.interval() as f64,
-        steps * scene.particles.count as f64
-    );
-    if probe {
-        let mut sim = Simulation::new(scene.clone())?;
-        let k = 200usize;
+    let mut sim = Simulation::new(scene.clone())?;
+    let (k, g) = (200usize, 3usize);
+    let mut dem_rates = Vec::new();
+    let mut estimates = Vec::new();
+    if scene.gas.enabled {
+        // The gas starts once, after the first round's DEM steps; each
+        // round then times its DEM steps within the coupled state.
+        sim.engine
+            .dem_mut()
+            .run(k)
+            .map_err(|e| SceneError::physics("dem", e))?;
+        sim.start_gas()?;
+    }
+    for _ in 0..PROBE_ROUNDS {
         let t = Instant::now();
         sim.engine
             .dem_mut()
@@ -272,9 +381,7 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
             .map_err(|e| SceneError::physics("dem", e))?;
         let dem_per_step = t.elapsed().as_secs_f64() / k as f64;
         let gas_per_step = if scene.gas.enabled {
-            sim.start_gas()?;
             let t = Instant::now();
-            let g = 3;
             for _ in 0..g {
                 sim.step()?;
             }
@@ -283,19 +390,69 @@ pub fn check(scene: &Scene, probe: bool) -> Result<String, SceneError> {
         } else {
             0.0
         };
-        let est = steps * dem_per_step + steps / scene.interval() as f64 * gas_per_step;
-        let _ = writeln!(
-            o,
-            "probe (the poured, loose batch; a settled or fluidized bed has more contacts): {:.3e} particle-steps/s in the DEM, {:.3} s per gas step with coupling",
-            scene.particles.count as f64 / dem_per_step,
-            gas_per_step
-        );
-        let _ = writeln!(
-            o,
-            "estimated wall time: {:.0} s ({:.2} h), without the settling",
-            est,
-            est / 3600.0
-        );
+        dem_rates.push(scene.particles.count as f64 / dem_per_step);
+        estimates.push(steps * dem_per_step + steps / scene.interval() as f64 * gas_per_step);
     }
-    Ok(o)
+    let (r0, r1) = span(&dem_rates);
+    let (e0, e1) = span(&estimates);
+    let _ = writeln!(
+        o,
+        "probe of the poured, loose batch ({PROBE_ROUNDS} rounds): {r0:.3e} to {r1:.3e} particle-steps/s in the DEM; a settled or fluidized bed steps at another rate (`granflow check SCENE --restart CHECKPOINT` probes a run's own state)"
+    );
+    let _ = writeln!(
+        o,
+        "estimated wall time: {} to {}, without the settling",
+        wall(e0),
+        wall(e1)
+    );
+    Ok(())
+}
+
+/// The probe of a checkpoint of the scene: per round, coupled gas
+/// intervals stepped as the run steps them, from the checkpoint's state;
+/// the whole run's and the rest's wall time as the range over the rounds.
+fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), SceneError> {
+    let mut sim = crate::checkpoint::read(path, scene.clone())?;
+    let from = sim.time;
+    sim.start_gas()?;
+    let intervals = (scene.scene.startup + scene.scene.duration) / scene.scene.gas_dt;
+    let left = ((scene.scene.startup + scene.scene.duration - from) / scene.scene.gas_dt).max(0.0);
+    // About a second of stepping a round on the full scenes, at least 2
+    // intervals.
+    let g =
+        (2e6 / (scene.particles.count as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
+    let (mut per, mut rates) = (Vec::new(), Vec::new());
+    for _ in 0..PROBE_ROUNDS {
+        let s0 = sim.particle_steps();
+        let t = Instant::now();
+        for _ in 0..g {
+            sim.step()?;
+        }
+        let w = t.elapsed().as_secs_f64();
+        per.push(w / g as f64);
+        rates.push((sim.particle_steps() - s0) / w);
+    }
+    let (p0, p1) = span(&per);
+    let (r0, r1) = span(&rates);
+    let _ = writeln!(
+        o,
+        "probe of {} at t = {from:.4} s ({} state; {PROBE_ROUNDS} rounds of {g} gas steps): {r0:.3e} to {r1:.3e} particle-steps/s, {:.3} to {:.3} s per gas step with the DEM",
+        path.display(),
+        if sim.coupled() {
+            "a coupled"
+        } else {
+            "a settled"
+        },
+        p0,
+        p1
+    );
+    let _ = writeln!(
+        o,
+        "estimated wall time: {} to {} for the whole run, without the settling; {} to {} from the checkpoint's time",
+        wall(p0 * intervals),
+        wall(p1 * intervals),
+        wall(p0 * left),
+        wall(p1 * left)
+    );
+    Ok(())
 }

@@ -27,8 +27,10 @@ struct Cli {
 enum Command {
     /// Run a scene: fill, settle, the coupled run, outputs and checkpoints.
     Run {
-        /// The scene file (TOML; see scenes/).
-        scene: PathBuf,
+        /// The scene file (TOML; see scenes/). Omitted with --restart: the
+        /// checkpoint's own scene, as it was written.
+        #[arg(required_unless_present = "restart")]
+        scene: Option<PathBuf>,
         /// Output folder (default: a new numbered folder under ./granflow-out/).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -58,11 +60,17 @@ enum Command {
     /// Print what a scene implies (time steps, flows, mesh, memory, an
     /// estimated wall time from a short probe) without running it.
     Check {
-        /// The scene file.
-        scene: PathBuf,
+        /// The scene file. Omitted with --restart: the checkpoint's own.
+        #[arg(required_unless_present = "restart")]
+        scene: Option<PathBuf>,
         /// Skip the timed probe.
         #[arg(long)]
         no_probe: bool,
+        /// Probe the state of this checkpoint of the scene (a run's
+        /// checkpoint.ckpt: a fluidized bed, as the run steps it) instead of
+        /// the poured batch.
+        #[arg(long)]
+        restart: Option<PathBuf>,
     },
     /// Run verification cases: each quantity against an independent reference.
     Verify {
@@ -153,6 +161,23 @@ fn print_text(out: &mut impl Write, q: &Quantity) -> std::io::Result<()> {
     )
 }
 
+/// The scene file's scene, or with none the scene `restart` was written
+/// for (clap requires one of the two).
+fn scene_or_stored(
+    scene: Option<&std::path::Path>,
+    restart: Option<&std::path::Path>,
+) -> Result<Scene, SceneError> {
+    match (scene, restart) {
+        (Some(file), _) => Scene::from_file(file),
+        (None, Some(ckpt)) => granflow::checkpoint::stored_scene(ckpt),
+        (None, None) => Err(SceneError::value(
+            "SCENE",
+            "(none)",
+            "expected a scene file, or --restart CHECKPOINT to continue a checkpoint's own scene",
+        )),
+    }
+}
+
 fn fail(e: &SceneError) -> ExitCode {
     eprintln!("error: {e}");
     ExitCode::from(e.exit_code())
@@ -214,7 +239,7 @@ fn main() -> ExitCode {
             duration,
             quiet,
         } => {
-            let s = Scene::from_file(&scene).and_then(|mut s| {
+            let s = scene_or_stored(scene.as_deref(), restart.as_deref()).and_then(|mut s| {
                 if let Some(d) = duration {
                     s.scene.duration = d;
                     s.validate()?;
@@ -232,9 +257,13 @@ fn main() -> ExitCode {
                 },
             );
         }
-        Command::Check { scene, no_probe } => {
-            return match Scene::from_file(&scene)
-                .and_then(|s| granflow::check::check(&s, !no_probe))
+        Command::Check {
+            scene,
+            no_probe,
+            restart,
+        } => {
+            return match scene_or_stored(scene.as_deref(), restart.as_deref())
+                .and_then(|s| granflow::check::check(&s, !no_probe, restart.as_deref()))
             {
                 Ok(text) => {
                     print!("{text}");

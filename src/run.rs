@@ -72,7 +72,7 @@ impl Reporter {
         let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
             let b = ProgressBar::new(len);
             b.set_style(
-                ProgressStyle::with_template("{bar:30} {percent:>3}% {msg} ETA {eta}")
+                ProgressStyle::with_template("{bar:30} {percent:>3}% {msg}")
                     .unwrap_or_else(|_| ProgressStyle::default_bar()),
             );
             b
@@ -122,7 +122,25 @@ pub fn run(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError> {
 
 fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError> {
     let wall = Instant::now();
+    let existed = opts.out.as_deref().is_some_and(Path::exists);
     let mut out = Output::prepare(opts.out.as_deref(), &scene.scene.name, opts.force)?;
+    // The state first: a run refused here (a checkpoint of another scene,
+    // an apparatus that cannot be built) leaves no file behind, and a
+    // folder it made is removed, so the same --out can be used again.
+    let built = match &opts.restart {
+        Some(path) if opts.fork => checkpoint::read_fork(path, scene.clone()),
+        Some(path) => checkpoint::read(path, scene.clone()).map(|s| (s, Vec::new())),
+        None => Simulation::new(scene.clone()).map(|s| (s, Vec::new())),
+    };
+    let (mut sim, forked) = match built {
+        Ok(b) => b,
+        Err(e) => {
+            if !existed {
+                let _ = std::fs::remove_dir(&out.dir);
+            }
+            return Err(e);
+        }
+    };
     let resolved = scene.resolved_toml();
     out.write("scene.resolved.toml", resolved.as_bytes())?;
     let interval_s = scene.scene.gas_dt;
@@ -140,10 +158,9 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
             rep.line(&format!("  {l}"));
         }
     }
-    let mut sim = match &opts.restart {
+    match &opts.restart {
         Some(path) => {
-            let s = if opts.fork {
-                let (s, forked) = checkpoint::read_fork(path, scene.clone())?;
+            if opts.fork {
                 rep.line(&format!(
                     "a fork of {}: {}",
                     path.display(),
@@ -154,54 +171,49 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
                     }
                 ));
                 out.forked_with = forked;
-                s
-            } else {
-                checkpoint::read(path, scene.clone())?
-            };
+            }
             // The time series continues: rows an earlier run wrote into
             // this folder up to the checkpoint's time are kept. A run
             // observes before it checkpoints in the same interval, and a
             // stopped run's last checkpoint follows its last row, so the
             // row at the checkpoint's time is the earlier run's own.
-            let kept = if s.coupled() {
-                out.keep_rows_before(s.time + 0.5 * interval_s)
+            let kept = if sim.coupled() {
+                out.keep_rows_before(sim.time + 0.5 * interval_s)
             } else {
                 0
             };
             rep.line(&format!(
                 "restarted from {} at t = {:.5} s ({}); {kept} earlier time-series rows kept",
                 path.display(),
-                s.time,
-                if s.coupled() {
+                sim.time,
+                if sim.coupled() {
                     "coupled"
                 } else {
                     "settled bed"
                 }
             ));
-            s
         }
         None => {
-            let mut s = Simulation::new(scene.clone())?;
             rep.line(&format!(
                 "poured {} particles ({:.3} kg); settling ...",
-                s.dem().particles.len(),
+                sim.dem().particles.len(),
                 scene.batch_mass()
             ));
-            let settled = s.settle(|t, v| {
+            let settled = sim.settle(|t, v| {
                 if !opts.quiet && ((t * 1e3).round() as u64).is_multiple_of(50) {
                     eprintln!("  settling t = {t:.3} s, rms speed {v:.2e} m/s");
                 }
             })?;
             rep.line(&format!(
                 "settled after {settled:.3} s (rms speed {:.2e} m/s)",
-                s.rms_speed()
+                sim.rms_speed()
             ));
-            checkpoint::write(&s, &out.dir.join("settled.ckpt"))?;
-            s
+            checkpoint::write(&sim, &out.dir.join("settled.ckpt"))?;
         }
-    };
+    }
     sim.start_gas()?;
     let steps_at_start = sim.particle_steps();
+    let pos_at_start = (sim.time / interval_s).round() as u64;
     let run_start = Instant::now();
     let every = scene.output.every;
     let half = 0.5 * interval_s;
@@ -273,13 +285,19 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
         }
         let pos = (sim.time / interval_s).round() as u64;
         let zone = sim.spray.as_ref().map_or(0, |s| s.in_zone);
+        let elapsed = run_start.elapsed().as_secs_f64();
         rep.update(
             pos,
             total,
             format!(
-                "t = {:.4} s, {:.2e} particle-steps/s, {zone} in spray zone",
+                "t = {:.4} s, {:.2e} particle-steps/s, {zone} in spray zone, {}",
                 sim.time,
-                rate(&sim)
+                rate(&sim),
+                progress_times(
+                    elapsed,
+                    pos.saturating_sub(pos_at_start),
+                    total.saturating_sub(pos)
+                )
             ),
         );
     }
@@ -303,6 +321,26 @@ fn run_in_pool(scene: Scene, opts: &RunOptions) -> Result<RunReport, SceneError>
         summary,
         wall_s,
     })
+}
+
+/// `H:MM:SS`.
+fn clock(seconds: f64) -> String {
+    let s = seconds.max(0.0).round() as u64;
+    format!("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+}
+
+/// The progress line's times: the wall time since the coupled loop began,
+/// and the time left at the rate of the intervals done since then
+/// (`done` of them, `left` to go).
+pub fn progress_times(elapsed: f64, done: u64, left: u64) -> String {
+    if done == 0 {
+        return format!("elapsed {}, left unknown", clock(elapsed));
+    }
+    format!(
+        "elapsed {}, left about {}",
+        clock(elapsed),
+        clock(elapsed / done as f64 * left as f64)
+    )
 }
 
 /// The reason a run must stop, if any: a particle faster than the limit

@@ -511,3 +511,77 @@ fn fork_restarts_with_changed_models() {
     }
     let _ = std::fs::remove_file(&scene);
 }
+
+/// A run refused before it starts (here: a checkpoint of another scene)
+/// leaves no file behind, so the same `--out` takes the corrected run;
+/// `run --restart CKPT` without a scene continues the checkpoint's own
+/// scene; the progress line gives the elapsed and the remaining time; and
+/// `check --restart CKPT` probes the checkpoint's state.
+#[test]
+fn restarts_without_a_scene_and_refusals_leave_nothing() {
+    let dir = temp("stored");
+    let first = dir.join("first");
+    let o = granflow(&[
+        "run",
+        "tests/data/tiny_wurster.toml",
+        "--out",
+        first.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let ck = first.join("checkpoint.ckpt");
+    // Another scene: refused, listing the key with both values.
+    let other = dir.join("other.toml");
+    std::fs::write(
+        &other,
+        std::fs::read_to_string("tests/data/tiny_wurster.toml")
+            .unwrap()
+            .replace("density = 1500.0", "density = 1600.0"),
+    )
+    .unwrap();
+    let out = dir.join("next");
+    let o = granflow(&[
+        "run",
+        other.to_str().unwrap(),
+        "--restart",
+        ck.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(
+        text(&o).contains("particles.density = 1500.0 (this scene: 1600.0)"),
+        "{}",
+        text(&o)
+    );
+    assert!(!out.exists(), "a refused run left {}", out.display());
+    // No scene: the checkpoint's own, into the same --out, with progress
+    // lines (standard error is not a terminal here: plain lines).
+    let o = granflow(&[
+        "run",
+        "--restart",
+        ck.to_str().unwrap(),
+        "--duration",
+        "0.006",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!((summary(&out)["coupled_time_s"].as_f64().unwrap() - 0.006).abs() < 1e-9);
+    let t = text(&o);
+    let progress = t
+        .lines()
+        .find(|l| l.contains("particle-steps/s") && l.contains('%'))
+        .unwrap_or_else(|| panic!("no progress line in {t}"));
+    assert!(
+        progress.contains("elapsed") && progress.contains("left"),
+        "{progress}"
+    );
+    // check from the checkpoint's state: the range of the wall time.
+    let o = granflow(&["check", "--restart", ck.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+    let t = text(&o);
+    assert!(t.contains("probe of"), "{t}");
+    assert!(t.contains("from the checkpoint's time"), "{t}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -5,20 +5,24 @@
 # 1500 kg/m3, E 2.5e8 Pa, nu 0.25, e 0.8, mu 0.1) on a simple-cubic lattice of
 # spacing 3 mm (every neighbour touching, no initial overlap) on a plate; Hertz with tangential
 # history, dt 2e-6 s, skin 0.3 mm, gravity. Prints particle-steps per second
-# per core of both and the ratio granflow / LIGGGHTS.
+# per core of both and the ratio granflow / LIGGGHTS. LIGGGHTS on two cores
+# runs on the grid `processors * * 1` (the bed lies on the plate: its own
+# choice cuts z and leaves a rank without atoms), its atoms per rank
+# printed.
 #
 #   bash benches/peers/liggghts_bed.sh [STEPS]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-2000}
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)"; exit 1; }
-cargo build --release --example dem_bed_timing -q
+gf_bin=$(bash benches/bench_bin.sh dem_bed_timing)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cat > "$work/in.bed" <<IN
 atom_style granular
-atom_modify map array
+atom_modify map array sort 1000 0.0
 boundary f f f
+processors * * 1
 newton off
 communicate single vel yes
 units si
@@ -46,13 +50,15 @@ run ${steps}
 IN
 rate_l() { # procs -> particle-steps/s
   (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.bed -log none -echo none -screen "screen.$1" >/dev/null 2>&1)
-  awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} END {printf "%.4e %d %s\n", n*s/t, n, t}' "$work/screen.$1"
+  # The last run's loop time and its atoms per rank (max/min of the Nlocal
+  # line: on two ranks, the two ranks' counts).
+  awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} /^Nlocal:/ {mx=$4; mn=$6} END {printf "%.4e %d %s %d/%d\n", n*s/t, n, t, mx, mn}' "$work/screen.$1"
 }
 for p in 1 2; do
-  read -r lig natoms lt < <(rate_l "$p")
-  gf_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_bed_timing "$steps")
+  read -r lig natoms lt per_rank < <(rate_l "$p")
+  gf_line=$(RAYON_NUM_THREADS=$p "$gf_bin" "$steps")
   gf=$(echo "$gf_line" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}')
-  echo "cores $p: LIGGGHTS $natoms atoms ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
+  echo "cores $p: LIGGGHTS $natoms atoms, atoms per rank max/min $per_rank, ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
   echo "cores $p: $gf_line"
   echo "cores $p: ratio granflow / LIGGGHTS = $(python3 -c "print(f'{$gf/$lig:.2f}')")"
 done

@@ -7,21 +7,33 @@
 # of six plane walls of the particles' material and settled under gravity
 # until the RMS speed is below 1 mm/s; the positions are written as text
 # once (kept, gzip-compressed, in benches/peers/beds/ and unpacked into target/peer-beds/) and loaded into granflow
-# (examples/dem_poured_bed_timing.rs). Both then time STEPS steps of Hertz
-# with tangential history, dt 2e-6 s, skin 0.6 mm, gravity.
-# Prints particle-steps per second of both and the ratio granflow / LIGGGHTS,
-# then a bound: granflow on the same bed without friction, which no change
-# to the tangential law's arithmetic can beat.
+# (benches/dem_poured_bed_timing.rs). Both start from these positions at
+# rest with no contact history (a LIGGGHTS restart's histories cannot be
+# written out for granflow), both sort their atoms in memory by cell
+# (granflow at its first list build, LIGGGHTS by `atom_modify sort` at each
+# run's setup and every 1,000 steps), and both then time STEPS steps of
+# Hertz with tangential history, dt 2e-6 s, skin 0.6 mm, gravity, after
+# 100 steps not timed. LIGGGHTS on two cores is two MPI ranks on the grid
+# `processors * * 1`: the bed lies on the floor, so the box is cut in x and
+# y where the particles are (LIGGGHTS's own choice cuts the longest side,
+# z, and leaves the upper rank with no atoms); its atoms per rank are
+# printed so that an idle rank shows. granflow on two cores is two rayon
+# threads.
+# Prints, for ROUNDS rounds interleaved: particle-steps per second of both,
+# the ratio granflow / LIGGGHTS, and a bound: granflow on the same bed
+# without friction, which no change to the tangential law's arithmetic can
+# beat; then the rounds as one markdown table.
 #
-#   bash benches/peers/liggghts_poured_bed.sh [N] [L] [STEPS]
-#   (defaults: 10000 0.1 5000; the issue's second bed: 45000 0.2)
+#   bash benches/peers/liggghts_poured_bed.sh [N] [L] [STEPS] [ROUNDS]
+#   (defaults: 10000 0.1 5000 3; the second bed: 45000 0.2)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 n=${1:-10000}
 side=${2:-0.1}
 steps=${3:-5000}
+rounds=${4:-3}
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)"; exit 1; }
-cargo build --release --example dem_poured_bed_timing -q
+gf_bin=$(bash benches/bench_bin.sh dem_poured_bed_timing)
 beds=target/peer-beds
 mkdir -p "$beds"
 bed="$beds/bed_${n}_${side}.txt"
@@ -31,8 +43,9 @@ height=0.12
 common() {
 cat <<IN
 atom_style granular
-atom_modify map array
+atom_modify map array sort 1000 0.0
 boundary f f f
+processors * * 1
 newton off
 communicate single vel yes
 units si
@@ -112,28 +125,44 @@ run 100
 run ${steps}
 IN
 } | sed "s|^units si|units si\nread_data bed.data|" | grep -v "^$" > "$work/in.time"
-rate_l() { # procs -> particle-steps/s
+rate_l() { # procs -> particle-steps/s, atoms, seconds, atoms per rank (max/min)
   (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.time -log none -echo none -screen "screen.$1" >/dev/null 2>&1)
-  awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} END {printf "%.4e %d %s\n", n*s/t, n, t}' "$work/screen.$1"
+  # The last run's loop time and its Nlocal line ("Nlocal: AVE ave MAX max
+  # MIN min"): on two ranks max and min are the two ranks' atoms, so an idle
+  # rank shows as min 0.
+  awk -v s="$steps" '/^Loop time of/ {t=$4; n=$12} /^Nlocal:/ {mx=$4; mn=$6} END {printf "%.4e %d %s %d/%d\n", n*s/t, n, t, mx, mn}' "$work/screen.$1"
 }
 rate_g() { # granflow's line -> its particle-steps/s
   echo "$1" | awk '{for (i=1;i<=NF;i++) if ($i=="particle_steps_per_s") print $(i+1)}'
 }
-for p in 1 2; do
-  read -r lig natoms lt < <(rate_l "$p")
-  gf_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_poured_bed_timing "$bed" "$side" "$steps")
-  gf=$(rate_g "$gf_line")
-  echo "cores $p: LIGGGHTS $natoms atoms ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
-  echo "cores $p: $gf_line"
-  echo "cores $p: ratio granflow / LIGGGHTS = $(python3 -c "print(f'{$gf/$lig:.2f}')")"
-  # The bound: the same bed without friction (no tangential spring, history
-  # or torque), over its first 1,000 steps (without friction the bed slumps
-  # and loses contacts: about 9 % of them by then). Its ratio is the most
-  # any change to the tangential law could give (against LIGGGHTS's full
-  # model).
-  bsteps=$(( steps < 1000 ? steps : 1000 ))
-  b_line=$(RAYON_NUM_THREADS=$p target/release/examples/dem_poured_bed_timing "$bed" "$side" "$bsteps" frictionless)
-  b=$(rate_g "$b_line")
-  echo "cores $p: bound, $b_line"
-  echo "cores $p: bound ratio granflow (no friction) / LIGGGHTS = $(python3 -c "print(f'{$b/$lig:.2f}')")"
+ratio() { python3 -c "print(f'{$1/$2:.2f}')"; }
+# Rounds interleaved (LIGGGHTS, granflow, the bound; one core, then two),
+# each round printed: on a shared machine a round's three numbers were
+# taken within a minute of each other, and only ratios within a round
+# compare.
+summary=()
+for r in $(seq 1 "$rounds"); do
+  for p in 1 2; do
+    read -r lig natoms lt per_rank < <(rate_l "$p")
+    gf_line=$(RAYON_NUM_THREADS=$p "$gf_bin" "$bed" "$side" "$steps")
+    gf=$(rate_g "$gf_line")
+    echo "round $r cores $p: LIGGGHTS $natoms atoms, atoms per rank max/min $per_rank, ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
+    echo "round $r cores $p: $gf_line"
+    # The bound: the same bed without friction (no tangential spring,
+    # history or torque), over its first 1,000 steps (without friction the
+    # bed slumps and loses contacts: about 9 % of them by then). Its ratio
+    # is the most any change to the tangential law could give (against
+    # LIGGGHTS's full model).
+    bsteps=$(( steps < 1000 ? steps : 1000 ))
+    b_line=$(RAYON_NUM_THREADS=$p "$gf_bin" "$bed" "$side" "$bsteps" frictionless)
+    b=$(rate_g "$b_line")
+    echo "round $r cores $p: bound, $b_line"
+    line="| $n | $r | $p | $per_rank | $lig | $gf | $(ratio "$gf" "$lig") | $(ratio "$b" "$lig") |"
+    echo "round $r cores $p: ratio granflow / LIGGGHTS = $(ratio "$gf" "$lig"), bound (no friction) / LIGGGHTS = $(ratio "$b" "$lig")"
+    summary+=("$line")
+  done
 done
+echo
+echo "| particles | round | cores | LIGGGHTS atoms per rank (max/min) | LIGGGHTS particle-steps/s | granflow particle-steps/s | granflow / LIGGGHTS | bound / LIGGGHTS |"
+echo "|---:|---:|---:|---|---:|---:|---:|---:|"
+printf '%s\n' "${summary[@]}"

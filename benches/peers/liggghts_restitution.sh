@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)"; exit 1; }
-cargo build --release --example pair_restitution_table -q
+pr_bin=$(bash benches/bench_bin.sh pair_restitution_table)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 lig() { # v phase -> e
@@ -51,6 +51,6 @@ IN
   (cd "$work" && liggghts -in in.pair -log none -echo none) | awk -v v="$v" '/^RESULT/ {printf "%.6f", ($3 - $2) / v}'
 }
 printf "%-5s %-6s %-10s %-34s %s\n" v phase LIGGGHTS "granflow Tsuji, LIGGGHTS-like step" "granflow default"
-target/release/examples/pair_restitution_table | tail -n +2 | while read -r v phase tsuji def; do
+"$pr_bin" | tail -n +2 | while read -r v phase tsuji def; do
   printf "%-5s %-6s %-10s %-34s %s\n" "$v" "$phase" "$(lig "$v" "$phase")" "$tsuji" "$def"
 done

@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)" >&2; exit 1; }
-cargo build --release --example three_body_drop_table -q
+tb_bin=$(bash benches/bench_bin.sh three_body_drop_table)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Static overlap of the resting particle on a plate of the same material
@@ -69,7 +69,7 @@ IN
     END { printf "%.6f %.6f\n", e, last / v }'
 }
 echo "v,phase,liggghts_pair_e,liggghts_rebound,granflow_like_pair_e,granflow_like_rebound,granflow_pair_e,granflow_rebound"
-target/release/examples/three_body_drop_table | tail -n +2 | while read -r v phase a b c d; do
+"$tb_bin" | tail -n +2 | while read -r v phase a b c d; do
   read -r le lr < <(lig "$v" "$phase")
   echo "$v,$phase,$le,$lr,$a,$b,$c,$d"
 done

@@ -21,14 +21,18 @@
 //! damaged, is refused with what was found.
 
 pub mod bytes;
+mod scene_match;
+mod state;
+
+pub use scene_match::FORK_MAY_CHANGE;
+use scene_match::{differences, refused_differences};
+use state::*;
 
 use std::path::Path;
 
-use granflow_contact::ContactHistory;
 use granflow_coupling::Coupling;
-use granflow_dem::{Dem, DemState, Particles, Stats};
-use granflow_gas::GasState;
-use granflow_spray::{ResidenceTracker, TrackerState};
+use granflow_dem::Dem;
+use granflow_spray::ResidenceTracker;
 
 use crate::apparatus::Apparatus;
 use crate::error::SceneError;
@@ -52,249 +56,6 @@ pub const MAY_CHANGE: [&str; 7] = [
     "limits.",
     "filling.",
 ];
-
-fn write_particles(w: &mut Writer, p: &Particles) {
-    w.vec3s(&p.position);
-    w.vec3s(&p.velocity);
-    w.vec3s(&p.omega);
-    w.vec3s(&p.force);
-    w.vec3s(&p.torque);
-    w.vec3s(&p.external_force);
-    w.vec3s(&p.external_torque);
-    w.f64s(&p.radius);
-    w.f64s(&p.mass);
-    w.f64s(&p.inertia);
-    w.u64s(&p.id);
-    w.u64(p.next_id());
-    let names = p.field_names().to_vec();
-    w.len(names.len());
-    for name in &names {
-        w.str(name);
-    }
-    let mut q = p.clone();
-    for name in &names {
-        let id = q.field(name);
-        w.f64s(q.values(id));
-    }
-}
-
-fn read_particles(r: &mut Reader) -> Result<Particles, ReadError> {
-    let position = r.vec3s("positions")?;
-    let n = position.len();
-    let mut p = Particles::new();
-    let velocity = r.vec3s("velocities")?;
-    let omega = r.vec3s("angular velocities")?;
-    let force = r.vec3s("forces")?;
-    let torque = r.vec3s("torques")?;
-    let ext_f = r.vec3s("external forces")?;
-    let ext_t = r.vec3s("external torques")?;
-    let radius = r.f64s("radii")?;
-    let mass = r.f64s("masses")?;
-    let inertia = r.f64s("inertias")?;
-    let ids = r.u64s("ids")?;
-    let next = r.u64("next id")?;
-    let lens = [
-        velocity.len(),
-        omega.len(),
-        force.len(),
-        torque.len(),
-        ext_f.len(),
-        ext_t.len(),
-        radius.len(),
-        mass.len(),
-        inertia.len(),
-        ids.len(),
-    ];
-    if lens.iter().any(|&l| l != n) {
-        return Err(ReadError(format!(
-            "particle arrays of different lengths ({n} positions, {lens:?})"
-        )));
-    }
-    for i in 0..n {
-        p.push(position[i], radius[i].max(f64::MIN_POSITIVE), 1.0)
-            .map_err(|e| ReadError(format!("particle {i}: {e}")))?;
-    }
-    p.velocity = velocity;
-    p.omega = omega;
-    p.force = force;
-    p.torque = torque;
-    p.external_force = ext_f;
-    p.external_torque = ext_t;
-    p.radius = radius;
-    p.mass = mass;
-    p.inertia = inertia;
-    p.set_ids(ids)
-        .map_err(|e| ReadError(format!("particle ids: {e}")))?;
-    p.set_next_id(next)
-        .map_err(|e| ReadError(format!("next particle id: {e}")))?;
-    let nf = r.len(1, "extra column count")?;
-    let names: Vec<String> = (0..nf)
-        .map(|_| r.str("extra column name"))
-        .collect::<Result<_, _>>()?;
-    for name in &names {
-        let v = r.f64s("extra column")?;
-        if v.len() != n {
-            return Err(ReadError(format!(
-                "extra column {name:?} has {} values for {n} particles",
-                v.len()
-            )));
-        }
-        let id = p.field(name);
-        p.values_mut(id).copy_from_slice(&v);
-    }
-    Ok(p)
-}
-
-fn write_history(w: &mut Writer, h: &ContactHistory) {
-    w.vec3(&h.tangential);
-    w.vec3(&h.rolling);
-}
-
-fn read_history(r: &mut Reader) -> Result<ContactHistory, ReadError> {
-    Ok(ContactHistory {
-        tangential: r.vec3("tangential history")?,
-        rolling: r.vec3("rolling history")?,
-    })
-}
-
-fn write_stats(w: &mut Writer, s: &Stats) {
-    for v in [
-        s.steps,
-        s.rebuilds,
-        s.pairs as u64,
-        s.contacts as u64,
-        s.wall_contacts as u64,
-        s.removed,
-        s.sorts,
-    ] {
-        w.u64(v);
-    }
-}
-
-fn read_stats(r: &mut Reader) -> Result<Stats, ReadError> {
-    Ok(Stats {
-        steps: r.u64("dem steps")?,
-        rebuilds: r.u64("rebuilds")?,
-        pairs: r.u64("pairs")? as usize,
-        contacts: r.u64("contacts")? as usize,
-        wall_contacts: r.u64("wall contacts")? as usize,
-        removed: r.u64("removed")?,
-        sorts: r.u64("sorts")?,
-        // The candidate counts describe the lists, which a restart remakes.
-        ..Stats::default()
-    })
-}
-
-fn write_dem(w: &mut Writer, s: &DemState) {
-    write_particles(w, &s.particles);
-    w.len(s.pairs.len());
-    for (&(i, j), h) in s.pairs.iter().zip(&s.histories) {
-        w.u32(i);
-        w.u32(j);
-        write_history(w, h);
-    }
-    w.len(s.wall_histories.len());
-    for wh in &s.wall_histories {
-        w.len(wh.len());
-        for (wall, feature, h) in wh {
-            w.u32(*wall);
-            w.u32(*feature);
-            write_history(w, h);
-        }
-    }
-    w.vec3s(&s.positions_at_build);
-    write_stats(w, &s.stats);
-    w.f64(s.time);
-}
-
-fn read_dem(r: &mut Reader) -> Result<DemState, ReadError> {
-    let particles = read_particles(r)?;
-    let np = r.len(56, "pair count")?;
-    let mut pairs = Vec::with_capacity(np);
-    let mut histories = Vec::with_capacity(np);
-    for _ in 0..np {
-        pairs.push((r.u32("pair")?, r.u32("pair")?));
-        histories.push(read_history(r)?);
-    }
-    let nw = r.len(8, "wall history count")?;
-    let mut wall_histories = Vec::with_capacity(nw);
-    for _ in 0..nw {
-        let k = r.len(56, "wall contacts of a particle")?;
-        let mut v = Vec::with_capacity(k);
-        for _ in 0..k {
-            v.push((r.u32("wall")?, r.u32("feature")?, read_history(r)?));
-        }
-        wall_histories.push(v);
-    }
-    Ok(DemState {
-        particles,
-        pairs,
-        histories,
-        wall_histories,
-        positions_at_build: r.vec3s("positions at the last build")?,
-        stats: read_stats(r)?,
-        time: r.f64("dem time")?,
-    })
-}
-
-fn write_gas(w: &mut Writer, g: &GasState) {
-    for a in 0..3 {
-        w.f64s(&g.u[a]);
-    }
-    w.f64s(&g.p);
-    w.f64s(&g.eps);
-    w.f64s(&g.eps_next);
-    w.len(g.scalars.len());
-    for s in &g.scalars {
-        w.f64s(s);
-    }
-    w.u64(g.steps);
-    w.f64(g.time);
-}
-
-fn read_gas(r: &mut Reader) -> Result<GasState, ReadError> {
-    let u = [r.f64s("gas u")?, r.f64s("gas v")?, r.f64s("gas w")?];
-    let p = r.f64s("gas pressure")?;
-    let eps = r.f64s("gas eps")?;
-    let eps_next = r.f64s("gas eps next")?;
-    let ns = r.len(8, "scalar count")?;
-    let scalars = (0..ns)
-        .map(|_| r.f64s("scalar"))
-        .collect::<Result<_, _>>()?;
-    Ok(GasState {
-        u,
-        p,
-        eps,
-        eps_next,
-        scalars,
-        steps: r.u64("gas steps")?,
-        time: r.f64("gas time")?,
-    })
-}
-
-fn write_tracker(w: &mut Writer, t: &TrackerState) {
-    w.u64(t.calls);
-    w.f64s(&t.total);
-    w.u32s(&t.passes);
-    w.bools(&t.inside);
-    w.f64s(&t.current);
-    w.f64s(&t.last_entry);
-    w.f64s(&t.pass_durations);
-    w.f64s(&t.cycle_times);
-}
-
-fn read_tracker(r: &mut Reader) -> Result<TrackerState, ReadError> {
-    Ok(TrackerState {
-        calls: r.u64("tracker calls")?,
-        total: r.f64s("residence totals")?,
-        passes: r.u32s("passes")?,
-        inside: r.bools("inside flags")?,
-        current: r.f64s("open passes")?,
-        last_entry: r.f64s("last entries")?,
-        pass_durations: r.f64s("pass durations")?,
-        cycle_times: r.f64s("cycle times")?,
-    })
-}
 
 /// The checkpoint of `sim`, as bytes.
 pub fn to_bytes(sim: &Simulation) -> Vec<u8> {
@@ -364,121 +125,51 @@ pub fn write(sim: &Simulation, path: &Path) -> Result<(), SceneError> {
     })
 }
 
-/// The flattened `key = value` lines of a resolved scene.
-fn flatten(text: &str) -> Vec<(String, String)> {
-    fn walk(prefix: &str, v: &toml::Value, out: &mut Vec<(String, String)>) {
-        match v {
-            toml::Value::Table(t) => {
-                for (k, v) in t {
-                    let key = if prefix.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{prefix}.{k}")
-                    };
-                    walk(&key, v, out);
-                }
-            }
-            other => out.push((prefix.to_string(), other.to_string())),
-        }
+/// The header of checkpoint bytes checked (magic, format version,
+/// checksum): a reader after the version, and the body (all but the
+/// checksum).
+fn open<'a>(bytes: &'a [u8], file: &str) -> Result<(Reader<'a>, &'a [u8]), SceneError> {
+    let bad = |why: String| SceneError::Checkpoint {
+        file: file.to_string(),
+        why,
+    };
+    if bytes.len() < MAGIC.len() + 12 || &bytes[..8] != MAGIC {
+        return Err(bad("not a granflow checkpoint (no GRANFLOW header)".into()));
     }
-    let mut out = Vec::new();
-    if let Ok(t) = text.parse::<toml::Table>() {
-        walk("", &toml::Value::Table(t), &mut out);
+    let (body, tail) = bytes.split_at(bytes.len() - 8);
+    let mut r = Reader::new(bytes);
+    r.u64("magic").map_err(|e| bad(e.0))?;
+    let version = r.u32("format version").map_err(|e| bad(e.0))?;
+    if version != VERSION {
+        return Err(bad(format!(
+            "format version {version}; this granflow ({}) reads version {VERSION}",
+            env!("CARGO_PKG_VERSION")
+        )));
     }
-    out
+    let stored_sum = u64::from_le_bytes(tail.try_into().expect("8 bytes"));
+    if fnv1a(body) != stored_sum {
+        return Err(bad(
+            "checksum mismatch: the file is truncated or damaged".into()
+        ));
+    }
+    Ok((r, body))
 }
 
-/// Keys that a settled bed (a checkpoint before the gas starts) does not
-/// depend on: a run may start its gas from it with other values.
-const SETTLED_MAY_CHANGE: [&str; 8] = [
-    "gas.",
-    "spray.",
-    "heat.",
-    "scene.gas_dt",
-    "apparatus.distributor.",
-    "apparatus.nozzle.flow_rate",
-    "apparatus.nozzle.exit_area",
-    "apparatus.nozzle.momentum_",
-];
-
-/// What a fork of a coupled checkpoint may change besides [`MAY_CHANGE`]
-/// (`granflow run --restart CKPT --fork`): the models and steps of a
-/// sensitivity study that leave the state's layout as it is (the DEM
-/// step, the drag law and its update, the void fraction, the spray zone,
-/// the nozzle momentum's spreading, the tolerances, the smoother's
-/// relaxation and the coarsening of the gas's pressure solve). The DEM engine, the coupling, the spray zone, the gas's solver
-/// settings and the apparatus are rebuilt from the scene at a restore, so
-/// the checkpointed state continues under the new settings. A fork is a
-/// new run from the same state, bit-identical to nothing.
-pub const FORK_MAY_CHANGE: [&str; 11] = [
-    "scene.dem_dt",
-    "gas.drag",
-    "gas.drag_update",
-    "gas.void_fraction",
-    "gas.eps_min",
-    "gas.pressure_tolerance",
-    "gas.divergence_tolerance",
-    "gas.pressure_relaxation",
-    "gas.pressure_coarsening",
-    "spray.",
-    "apparatus.nozzle.momentum_",
-];
-
-/// The keys where two resolved scenes differ, in order, with the stored
-/// and the current value (`(absent)` where a scene lacks the key). The
-/// stored scene takes this build's defaults for keys it did not have (a
-/// key added since takes its default, the old behaviour).
-fn changed_keys(stored: &str, current: &str) -> Vec<(String, String, String)> {
-    let stored = Scene::parse(stored, "checkpoint")
-        .map(|s| s.resolved_toml())
-        .unwrap_or_else(|_| stored.to_string());
-    let (a, b) = (flatten(&stored), flatten(current));
-    let get = |v: &[(String, String)], k: &str| v.iter().find(|x| x.0 == k).map(|x| x.1.clone());
-    let mut keys: Vec<&String> = a.iter().chain(b.iter()).map(|x| &x.0).collect();
-    keys.sort();
-    keys.dedup();
-    keys.into_iter()
-        .filter_map(|k| {
-            let (x, y) = (get(&a, k), get(&b, k));
-            (x != y).then(|| {
-                let absent = || "(absent)".to_string();
-                (
-                    k.clone(),
-                    x.unwrap_or_else(absent),
-                    y.unwrap_or_else(absent),
-                )
-            })
-        })
-        .collect()
-}
-
-fn key_matches(k: &str, m: &str) -> bool {
-    k == m || ((m.ends_with('.') || m.ends_with('_')) && k.starts_with(m))
-}
-
-/// The keys of `allowed` (prefixes ending in `.` or `_` match a family)
-/// where two resolved scenes differ, as `key: stored -> current`.
-fn differences(stored: &str, current: &str, allowed: &[&str]) -> Vec<String> {
-    changed_keys(stored, current)
-        .into_iter()
-        .filter(|(k, _, _)| allowed.iter().any(|m| key_matches(k, m)))
-        .map(|(k, x, y)| format!("{k}: {x} -> {y}"))
-        .collect()
-}
-
-/// The first key (outside [`MAY_CHANGE`], for a settled bed outside
-/// [`SETTLED_MAY_CHANGE`], for a fork outside [`FORK_MAY_CHANGE`]) where
-/// two resolved scenes differ.
-fn first_difference(stored: &str, current: &str, settled: bool, fork: bool) -> Option<String> {
-    let within = |k: &str, list: &[&str]| list.iter().any(|m| key_matches(k, m));
-    changed_keys(stored, current)
-        .into_iter()
-        .find(|(k, _, _)| {
-            !(within(k, &MAY_CHANGE)
-                || (settled && within(k, &SETTLED_MAY_CHANGE))
-                || (fork && within(k, &FORK_MAY_CHANGE)))
-        })
-        .map(|(k, x, y)| format!("written for a scene with {k} = {x}, this scene has {y}"))
+/// The scene a checkpoint was written for: its resolved TOML as stored,
+/// parsed and validated by this build (a key added since takes its
+/// default). `granflow run --restart CKPT` with no scene continues it.
+pub fn stored_scene(path: &Path) -> Result<Scene, SceneError> {
+    let bytes = file_bytes(path)?;
+    let file = path.display().to_string();
+    let (mut r, _) = open(&bytes, &file)?;
+    let text = r
+        .str("granflow version")
+        .and_then(|_| r.str("scene"))
+        .map_err(|e| SceneError::Checkpoint {
+            file: file.clone(),
+            why: e.0,
+        })?;
+    Scene::load(&text, &format!("{file} (the scene it was written for)"))
 }
 
 /// Restore a simulation of `scene` from checkpoint bytes (`file` names
@@ -529,32 +220,14 @@ fn restore(
         file: file.to_string(),
         why,
     };
-    if bytes.len() < MAGIC.len() + 12 || &bytes[..8] != MAGIC {
-        return Err(bad("not a granflow checkpoint (no GRANFLOW header)".into()));
-    }
-    let (body, tail) = bytes.split_at(bytes.len() - 8);
-    let mut r = Reader::new(bytes);
-    r.u64("magic").map_err(|e| bad(e.0))?;
-    let version = r.u32("format version").map_err(|e| bad(e.0))?;
-    if version != VERSION {
-        return Err(bad(format!(
-            "format version {version}; this granflow ({}) reads version {VERSION}",
-            env!("CARGO_PKG_VERSION")
-        )));
-    }
-    let stored_sum = u64::from_le_bytes(tail.try_into().expect("8 bytes"));
-    if fnv1a(body) != stored_sum {
-        return Err(bad(
-            "checksum mismatch: the file is truncated or damaged".into()
-        ));
-    }
+    let (mut r, body) = open(bytes, file)?;
     let mut forked = Vec::new();
     let mut read = |r: &mut Reader| -> Result<Simulation, ReadError> {
         let _writer = r.str("granflow version")?;
         let stored = r.str("scene")?;
         let coupled = r.u8("phase")? != 0;
         let current = scene.resolved_toml();
-        if let Some(d) = first_difference(&stored, &current, !coupled, fork) {
+        if let Some(d) = refused_differences(&stored, &current, !coupled, fork) {
             return Err(ReadError(d));
         }
         forked = if fork {

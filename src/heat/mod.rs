@@ -40,6 +40,7 @@
 //! density; `Y` rising by 0.01 changes `c_h` by 1.9 %), heat conducted
 //! through the walls (only a coefficient to a wall temperature).
 
+mod balance;
 mod persist;
 pub mod records;
 
@@ -54,6 +55,7 @@ use rayon::prelude::*;
 
 use crate::error::SceneError;
 use crate::scene::Scene;
+pub use balance::Balance;
 pub use records::{HeatRow, Records};
 
 /// Walls exchanging heat: `(theta_wall, coefficient, [(cell, wall area)])`.
@@ -93,41 +95,6 @@ pub struct HeatTotals {
     pub vapour_0: f64,
     /// Gas enthalpy then (J).
     pub gas_0: f64,
-}
-
-/// A balance: its terms and the residual.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Balance {
-    /// What came in (kg or J).
-    pub inflow: f64,
-    /// What went out.
-    pub outflow: f64,
-    /// What accumulated.
-    pub accumulation: f64,
-    /// `inflow - outflow - accumulation`.
-    pub residual: f64,
-    /// The residual over the largest of the flows and the content held
-    /// (the contents' sums set the rounding: early in a run the flows are
-    /// tiny next to them).
-    pub relative: f64,
-}
-
-impl Balance {
-    fn new(inflow: f64, outflow: f64, accumulation: f64, content: f64) -> Self {
-        let residual = inflow - outflow - accumulation;
-        let scale = inflow
-            .abs()
-            .max(outflow.abs())
-            .max(accumulation.abs())
-            .max(content.abs());
-        Self {
-            inflow,
-            outflow,
-            accumulation,
-            residual,
-            relative: if scale > 0.0 { residual / scale } else { 0.0 },
-        }
-    }
 }
 
 /// The rates of the last exchange.
@@ -182,6 +149,56 @@ pub struct Heat {
     source_y: Vec<f64>,
     /// `(theta_wall, coefficient, [(cell, wall area)])`, with wall heat.
     wall: Option<WallExchange>,
+}
+
+/// The open cells next to a wall and the wall area of each (m2): faces to
+/// a blocked cell, faces closed by a thin wall, and the mesh's sides that
+/// are walls.
+fn wall_faces(gas: &Gas) -> Vec<(u32, f64)> {
+    use granflow_gas::{Boundary, Side};
+    let m = gas.mesh();
+    let (n, s, h) = (m.n(), m.stride(), m.h());
+    let area = [h.y * h.z, h.x * h.z, h.x * h.y];
+    let wall_side = |axis: usize, high: bool| {
+        matches!(
+            gas.boundaries()[Side { axis, high }.index()],
+            Boundary::Wall { .. } | Boundary::Slip
+        )
+    };
+    let mut out = Vec::new();
+    for &c in gas.cells() {
+        if m.is_solid(c) {
+            continue;
+        }
+        let x = m.coords(c);
+        let mut a = 0.0;
+        for ax in 0..3 {
+            for high in [false, true] {
+                let (nb, face) = if high {
+                    (c + s[ax], c + s[ax])
+                } else {
+                    (c - s[ax], c)
+                };
+                let at_side = if high {
+                    x[ax] == n[ax] as isize - 1
+                } else {
+                    x[ax] == 0
+                };
+                let wall = if at_side {
+                    wall_side(ax, high)
+                } else {
+                    m.is_solid(nb) || m.is_closed(ax, face)
+                };
+                if wall {
+                    a += area[ax];
+                }
+            }
+        }
+        if a > 0.0 {
+            out.push((c as u32, a));
+        }
+    }
+    out
 }
 
 impl Heat {
@@ -330,30 +347,6 @@ impl Heat {
             out.viscosity[c] = mu;
         }
         Ok(out)
-    }
-
-    /// Water in the films (kg).
-    pub fn film_water(&self) -> f64 {
-        self.particles.iter().map(|p| p.film_mass).sum()
-    }
-
-    /// Enthalpy of the particles and films (J, referred to `T_0`).
-    pub fn particle_enthalpy(&self) -> f64 {
-        self.particles.iter().map(|p| p.enthalpy(&self.film)).sum()
-    }
-
-    /// Vapour in the gas (kg).
-    pub fn gas_vapour(&self, gas: &Gas) -> f64 {
-        self.indices
-            .map_or(0.0, |(_, ky)| self.density * gas.scalar_content(ky))
-    }
-
-    /// Gas enthalpy `sum rho eps V (c_h theta + h_0 Y)` (J).
-    pub fn gas_enthalpy(&self, gas: &Gas) -> f64 {
-        self.indices.map_or(0.0, |(kt, ky)| {
-            self.density
-                * (self.humid_heat * gas.scalar_content(kt) + self.h0 * gas.scalar_content(ky))
-        })
     }
 
     /// Whether an exchange falls after gas step `step` (counted from 1).
@@ -575,104 +568,6 @@ impl Heat {
         gas.scalars[ky].budget = ScalarBudget::default();
     }
 
-    /// The water balance since the gas started (kg): in, the water of the
-    /// sprayed suspension and the vapour through the plate and nozzle;
-    /// out, overspray, refused liquid and the vapour out of the top; held,
-    /// suspension deposited but not yet handed over, the films and the gas.
-    /// `spray` is (sprayed, overspray + lost, deposited not yet taken)
-    /// suspension (kg).
-    pub fn water_balance(&self, gas: &Gas, spray: (f64, f64, f64)) -> Balance {
-        let w = 1.0 - self.suspension.0;
-        let t = &self.totals;
-        let (boundary, nozzle) = (t.vapour[0], t.vapour[2]);
-        let inflow = w * spray.0 + nozzle + boundary.max(0.0);
-        let outflow = w * (spray.1 + t.refused) + (-boundary).max(0.0);
-        let accumulation = w * spray.2 + (self.film_water() - t.films_0)
-            + (self.gas_vapour(gas) - t.vapour_0)
-            // Evaporated, not yet released to the gas (an exchange of
-            // several gas steps).
-            + (t.evaporated - t.vapour[1]);
-        let content = self.film_water() + self.gas_vapour(gas);
-        Balance::new(inflow, outflow, accumulation, content)
-    }
-
-    /// The energy balance since the gas started (J): in, the deposited
-    /// suspension's enthalpy and the gas enthalpy through the plate and
-    /// nozzle; held, the particles, films and gas.
-    pub fn energy_balance(&self, gas: &Gas) -> Balance {
-        let t = &self.totals;
-        let sides = t.sensible[0] + self.h0 * t.vapour[0];
-        let nozzle = t.sensible[2] + self.h0 * t.vapour[2];
-        let released = t.sensible[1] + self.h0 * t.vapour[1];
-        let inflow = t.deposited_enthalpy + nozzle + sides.max(0.0) + t.wall_heat.max(0.0);
-        let outflow = (-sides).max(0.0) + (-t.wall_heat).max(0.0);
-        let accumulation = (self.particle_enthalpy() - t.particles_0)
-            + (self.gas_enthalpy(gas) - t.gas_0)
-            + (t.to_gas + t.wall_heat - released);
-        let content = self.particle_enthalpy().abs() + self.gas_enthalpy(gas).abs();
-        Balance::new(inflow, outflow, accumulation, content)
-    }
-
-    /// Record a row of the time series and the layer means at `time`, and
-    /// the moisture of every particle once the statistics time passes the
-    /// next of `moisture_times` (sorted). `spray` as for
-    /// [`Heat::water_balance`].
-    pub fn record(
-        &mut self,
-        gas: &Gas,
-        time: f64,
-        stats_time: f64,
-        moisture_times: &[f64],
-        spray: (f64, f64, f64),
-    ) {
-        let Some((kt, ky)) = self.indices else {
-            return;
-        };
-        let (to, yo) = records::outlet_means(gas, kt, ky);
-        let liquid = self.film_water();
-        let dry: f64 = self.particles.iter().map(|p| p.dry_mass).sum();
-        let row = HeatRow {
-            time,
-            outlet_temperature: to + T_REF,
-            outlet_humidity: yo,
-            evaporation: self.last.evaporation,
-            liquid,
-            mean_moisture: liquid / dry.max(f64::MIN_POSITIVE),
-            mean_particle_temperature: self.mean_temperature(),
-            water_residual: self.water_balance(gas, spray).relative,
-            energy_residual: self.energy_balance(gas).relative,
-        };
-        self.records.rows.push(row);
-        let (y, th) = records::layer_means(gas, ky, kt);
-        self.records.layers.push((time, y, th));
-        let k = self.records.moisture.len();
-        if let Some(&t) = moisture_times.get(k)
-            && stats_time >= t - 1e-9
-        {
-            let m = self.moisture();
-            self.records.moisture.push((t, m));
-        }
-    }
-
-    /// The energy balance's description of the walls: `(theta_wall,
-    /// coefficient, wetted wall area)` when the walls exchange heat.
-    pub fn wall(&self) -> Option<(f64, f64, f64)> {
-        self.wall
-            .as_ref()
-            .map(|(t, h, f)| (*t + T_REF, *h, f.iter().map(|x| x.1).sum()))
-    }
-
-    /// Each particle's moisture content (kg water per kg dry solids), by id.
-    pub fn moisture(&self) -> Vec<f64> {
-        self.particles.iter().map(|p| p.moisture()).collect()
-    }
-
-    /// Mean particle temperature (K).
-    pub fn mean_temperature(&self) -> f64 {
-        let n = self.particles.len().max(1) as f64;
-        self.particles.iter().map(|p| p.temperature).sum::<f64>() / n
-    }
-
     /// The scene's exchange interval in gas steps.
     pub fn set_exchange_every(&mut self, k: usize) {
         self.records.exchange_every = k as u64;
@@ -687,54 +582,4 @@ impl Heat {
     pub fn set_exchanges(&mut self, k: u64) {
         self.exchanges = k;
     }
-}
-
-/// The open cells next to a wall and the wall area of each (m2): faces to
-/// a blocked cell, faces closed by a thin wall, and the mesh's sides that
-/// are walls.
-fn wall_faces(gas: &Gas) -> Vec<(u32, f64)> {
-    use granflow_gas::{Boundary, Side};
-    let m = gas.mesh();
-    let (n, s, h) = (m.n(), m.stride(), m.h());
-    let area = [h.y * h.z, h.x * h.z, h.x * h.y];
-    let wall_side = |axis: usize, high: bool| {
-        matches!(
-            gas.boundaries()[Side { axis, high }.index()],
-            Boundary::Wall { .. } | Boundary::Slip
-        )
-    };
-    let mut out = Vec::new();
-    for &c in gas.cells() {
-        if m.is_solid(c) {
-            continue;
-        }
-        let x = m.coords(c);
-        let mut a = 0.0;
-        for ax in 0..3 {
-            for high in [false, true] {
-                let (nb, face) = if high {
-                    (c + s[ax], c + s[ax])
-                } else {
-                    (c - s[ax], c)
-                };
-                let at_side = if high {
-                    x[ax] == n[ax] as isize - 1
-                } else {
-                    x[ax] == 0
-                };
-                let wall = if at_side {
-                    wall_side(ax, high)
-                } else {
-                    m.is_solid(nb) || m.is_closed(ax, face)
-                };
-                if wall {
-                    a += area[ax];
-                }
-            }
-        }
-        if a > 0.0 {
-            out.push((c as u32, a));
-        }
-    }
-    out
 }

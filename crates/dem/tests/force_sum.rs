@@ -3,7 +3,7 @@
 //! sum only the outputs of the pairs that act, serially. A run of each on
 //! the same random bed, through list rebuilds, memory re-sorts, removals,
 //! wall contacts, rotation on or off and the linear external force, must
-//! agree in every bit of every particle's state after every stretch.
+//! agree in every bit of every particle's state after every run of steps.
 //!
 //! [`Dem::run`] leaves each step's second half kick to the next step's
 //! first sweep: a run in pieces of any length must match single steps,

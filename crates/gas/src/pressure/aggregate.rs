@@ -28,6 +28,10 @@
 //! residual, the transfers to and from the fine level, the first level's
 //! values) or serially (the rest, on levels an eighth of the fine one and
 //! less), so the results do not depend on the thread count.
+//!
+//! One file, above 600 lines: the aggregation, its coarse operator, its
+//! colour lists and its sweeps share the aggregates' numbering, which each
+//! pass indexes directly.
 
 use rayon::prelude::*;
 

@@ -1,6 +1,11 @@
 //! One level of the pressure operator: its 7-point links, the row `(A p)_c`,
 //! the red-black smoother, the coarsening to the next level, and the
 //! residual restriction and prolongation between two levels.
+//!
+//! One file, above 600 lines with its tests: the links' layout, the row
+//! views that walk it without bounds checks and the passes over those rows
+//! are one data structure and its kernels, and each kernel relies on the
+//! layout's invariants stated here.
 
 use rayon::prelude::*;
 

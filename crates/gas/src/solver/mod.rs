@@ -34,7 +34,6 @@
 //! solved by multigrid-preconditioned CG from the last pressure.
 
 use nalgebra::Vector3;
-use rayon::prelude::*;
 
 use crate::boundary::{Boundary, Side, validate};
 use crate::error::{GasError, positive};
@@ -53,6 +52,7 @@ mod sampling;
 mod scalars;
 mod stability;
 mod state;
+mod stepping;
 
 pub use config::{GasConfig, ModelForm};
 
@@ -294,15 +294,18 @@ impl Gas {
     pub fn mesh(&self) -> &Mesh {
         &self.mesh
     }
+
     /// The configuration.
     pub fn config(&self) -> &GasConfig {
         &self.cfg
     }
+
     /// Change the time step (checked at the next step).
     pub fn set_dt(&mut self, dt: f64) -> Result<(), GasError> {
         self.cfg.dt = positive("dt", dt)?;
         Ok(())
     }
+
     /// The boundary conditions.
     pub fn boundaries(&self) -> &[Boundary; 6] {
         &self.bc
@@ -327,18 +330,22 @@ impl Gas {
         self.apply_fixed_faces();
         Ok(())
     }
+
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.time
     }
+
     /// Steps taken.
     pub fn steps(&self) -> u64 {
         self.step
     }
+
     /// The gas fraction of the present step (mesh array).
     pub fn eps(&self) -> &[f64] {
         &self.eps
     }
+
     /// Set the gas fraction the next step ends with (mesh array, interior
     /// cells used); the step's continuity equation carries `d(eps)/dt`.
     pub fn set_eps_next(&mut self, eps: &[f64]) -> Result<(), GasError> {
@@ -362,6 +369,7 @@ impl Gas {
         }
         Ok(())
     }
+
     /// Set the present gas fraction too (an initial condition).
     pub fn set_eps(&mut self, eps: &[f64]) -> Result<(), GasError> {
         self.set_eps_next(eps)?;
@@ -409,274 +417,6 @@ impl Gas {
             self.jet_velocity[c] = velocity;
         }
         Ok(cells.len())
-    }
-
-    /// Advance `n` steps; the report of the last. The loop runs on a worker
-    /// of the current rayon pool (no hand-over per parallel loop).
-    pub fn run(&mut self, n: usize) -> Result<StepReport, GasError> {
-        rayon::scope(|_| {
-            let mut r = StepReport::default();
-            for _ in 0..n {
-                r = self.step()?;
-            }
-            Ok(r)
-        })
-    }
-
-    /// Advance one step of `dt`, split into sub-steps if the CFL or viscous
-    /// number calls for it and `max_substeps` allows. The split is chosen
-    /// from the field at the step's start; where the field speeds up within
-    /// the step (the inlets, a jet), so that a sub-step finds the CFL number
-    /// over its limit at its own start, the rest of the step is split again,
-    /// finer, from that point (a step that never meets this takes the same
-    /// arithmetic as a split made once).
-    pub fn step(&mut self) -> Result<StepReport, GasError> {
-        let dt = self.cfg.dt;
-        let (cfl, visc) = self.stability_numbers(dt);
-        let need = (cfl / self.cfg.max_cfl).max(visc / 0.9);
-        let mut k = if need.is_finite() {
-            need.ceil().max(1.0)
-        } else {
-            f64::INFINITY
-        };
-        let cap = self.cfg.max_substeps;
-        let too_many = move |parts: f64| GasError::TimeStep {
-            dt,
-            why: "sub-steps needed (CFL or viscous number over its limit)",
-            value: parts,
-            limit: f64::from(cap),
-        };
-        if k <= 1.0 || self.cfg.max_substeps <= 1 {
-            match self.single_step() {
-                Ok(mut r) => {
-                    r.substeps = 1;
-                    self.step += 1;
-                    return Ok(r);
-                }
-                // The inlets, set at the step's start, lifted the CFL
-                // number over its limit; the check comes before anything
-                // else changes, so the step is split instead.
-                Err(GasError::TimeStep {
-                    why: CFL_NUMBER,
-                    value,
-                    ..
-                }) if self.cfg.max_substeps > 1 && value.is_finite() => {
-                    k = (value / self.cfg.max_cfl).ceil().max(2.0);
-                }
-                Err(e) => return Err(e),
-            }
-        }
-        if k > f64::from(self.cfg.max_substeps) {
-            return Err(too_many(k));
-        }
-        let max_cfl = self.cfg.max_cfl;
-        let [mut e0, mut e1] = std::mem::take(&mut self.split_eps);
-        e0.clone_from(&self.eps);
-        e1.clone_from(&self.eps_next);
-        let mut report = StepReport::default();
-        let mut worst = 0.0f64;
-        let mut result = Ok(());
-        let mut impulse = [0.0; 3];
-        // The rest of the step, from the fraction `from` of it, in `parts`
-        // equal sub-steps, of which `j` are done; `done` is the fraction
-        // reached and `taken` the sub-steps taken.
-        let (mut from, mut parts, mut j) = (0.0f64, k as u32, 0u32);
-        let (mut done, mut taken) = (0.0f64, 0u32);
-        while j < parts {
-            j += 1;
-            let (t, sub) = if from == 0.0 {
-                (f64::from(j) / f64::from(parts), dt / f64::from(parts))
-            } else {
-                let span = 1.0 - from;
-                let t = if j == parts {
-                    1.0
-                } else {
-                    from + span * f64::from(j) / f64::from(parts)
-                };
-                (t, span * dt / f64::from(parts))
-            };
-            self.cfg.dt = sub;
-            for &c in &self.compact {
-                self.eps_next[c] = e0[c] + t * (e1[c] - e0[c]);
-            }
-            match self.single_step() {
-                Ok(r) => {
-                    worst = worst.max(r.continuity_residual);
-                    report = r;
-                    for a in 0..3 {
-                        impulse[a] += self.source_impulse[a];
-                    }
-                    done = t;
-                    taken += 1;
-                }
-                // The field at this sub-step's start is too fast for it
-                // (nothing has changed yet): the rest of the step from
-                // `done`, in more and shorter parts than were left.
-                Err(GasError::TimeStep {
-                    why: CFL_NUMBER,
-                    value,
-                    ..
-                }) if value.is_finite() => {
-                    let left = f64::from(parts - j + 1);
-                    let more = ((1.0 - done) * dt / sub * value / max_cfl)
-                        .ceil()
-                        .max(left + 1.0);
-                    if f64::from(taken) + more > f64::from(self.cfg.max_substeps) {
-                        result = Err(too_many(f64::from(taken) + more));
-                        break;
-                    }
-                    (from, parts, j) = (done, more as u32, 0);
-                }
-                Err(e) => {
-                    result = Err(e);
-                    break;
-                }
-            }
-        }
-        self.cfg.dt = dt;
-        self.split_eps = [e0, e1];
-        result?;
-        self.source_impulse = impulse;
-        self.step += 1;
-        report.continuity_residual = worst;
-        report.substeps = taken;
-        Ok(report)
-    }
-
-    fn single_step(&mut self) -> Result<StepReport, GasError> {
-        let mut clock = std::time::Instant::now();
-        let mut lap = |slot: &mut f64| {
-            let now = std::time::Instant::now();
-            *slot += (now - clock).as_secs_f64();
-            clock = now;
-        };
-        let eps_in = std::mem::take(&mut self.eps_next);
-        self.apply_inlets(&eps_in);
-        self.eps_next = eps_in;
-        let (cfl, visc) = self.check_time_step()?;
-        let mut eps = std::mem::take(&mut self.eps);
-        let mut eps_next = std::mem::take(&mut self.eps_next);
-        self.fill_cell_ghosts(&mut eps, None);
-        self.fill_cell_ghosts(&mut eps_next, None);
-        let mut stages = || -> Result<(SolveReport, f64), GasError> {
-            self.old_fluxes(&eps);
-            lap(&mut self.timing.ghosts);
-            self.predict_momentum(&eps, &eps_next);
-            lap(&mut self.timing.momentum);
-            self.assemble_pressure(&eps, &eps_next);
-            lap(&mut self.timing.assembly);
-            let report = self.solve_pressure()?;
-            lap(&mut self.timing.solve);
-            self.timing.pressure_iterations += report.iterations as u64;
-            self.correct_velocity();
-            let resid = self.continuity_residual(&eps, &eps_next)?;
-            lap(&mut self.timing.correction);
-            self.transport_scalars(&eps, &eps_next)?;
-            Ok((report, resid))
-        };
-        let outcome = stages();
-        if outcome.is_ok() {
-            eps.copy_from_slice(&eps_next);
-        }
-        self.eps = eps;
-        self.eps_next = eps_next;
-        let (report, resid) = outcome?;
-        // Ghosts of the new field, for interpolation between steps.
-        for a in 0..3 {
-            let mut u = std::mem::take(&mut self.u[a]);
-            self.fill_face_ghosts(a, &mut u);
-            self.u[a] = u;
-        }
-        self.time += self.cfg.dt;
-        lap(&mut self.timing.scalars);
-        Ok(StepReport {
-            pressure: report,
-            continuity_residual: resid,
-            cfl,
-            viscous_number: visc,
-            substeps: 1,
-        })
-    }
-
-    /// Stage 1: the velocity ghosts and the volume fluxes `eps_f u` of the
-    /// old field.
-    fn old_fluxes(&mut self, eps: &[f64]) {
-        for a in 0..3 {
-            let mut u = std::mem::take(&mut self.u[a]);
-            self.fill_face_ghosts(a, &mut u);
-            self.u[a] = u;
-        }
-        // Volume fluxes eps_f u of the old field.
-        self.volume_fluxes(eps);
-    }
-
-    /// The face volume fluxes `eps_f u` of the present velocities with the
-    /// cell gas fraction `eps`, into `flux`.
-    pub(super) fn volume_fluxes(&mut self, eps: &[f64]) {
-        let s = self.mesh.stride();
-        for b in 0..3 {
-            let (u, e) = (&self.u[b], eps);
-            let sb = s[b];
-            self.flux[b]
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(f, out)| {
-                    *out = if f >= sb {
-                        0.5 * (e[f] + e[f - sb]) * u[f]
-                    } else {
-                        0.0
-                    };
-                });
-        }
-    }
-
-    /// Stage 5: the continuity residual of the corrected field,
-    /// `max |d(eps)/dt + div(eps u) - q|` (1/s); a non-finite one is an
-    /// error naming the cell.
-    fn continuity_residual(&self, eps: &[f64], eps_next: &[f64]) -> Result<f64, GasError> {
-        let (dt, s, hm) = (self.cfg.dt, self.mesh.stride(), self.mesh.h());
-        let (mesh, u, q) = (&self.mesh, &self.u, &self.volume_source);
-        // In parallel: the largest |r| (a maximum, whatever the order) and
-        // the first cell (the lowest index) whose residual is not finite.
-        let (resid, bad) = self
-            .compact
-            .par_iter()
-            .with_min_len(4096)
-            .map(|&c| {
-                if mesh.is_solid(c) {
-                    return (0.0, None);
-                }
-                let mut d = 0.0;
-                for a in 0..3 {
-                    let sa = s[a];
-                    let efl = 0.5 * (eps_next[c] + eps_next[c - sa]);
-                    let efh = 0.5 * (eps_next[c + sa] + eps_next[c]);
-                    d += (efh * u[a][c + sa] - efl * u[a][c]) / hm[a];
-                }
-                let r = (eps_next[c] - eps[c]) / dt + d - q[c];
-                if r.is_finite() {
-                    (r.abs(), None)
-                } else {
-                    (0.0, Some(c))
-                }
-            })
-            .reduce(
-                || (0.0f64, None),
-                |(ra, ba), (rb, bb)| {
-                    let bad = match (ba, bb) {
-                        (Some(x), Some(y)) => Some(x.min(y)),
-                        (x, y) => x.or(y),
-                    };
-                    (ra.max(rb), bad)
-                },
-            );
-        if let Some(cell) = bad {
-            return Err(GasError::NotFinite {
-                step: self.step,
-                cell,
-            });
-        }
-        Ok(resid)
     }
 
     /// Wall time spent so far, by part of the step.

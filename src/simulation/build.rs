@@ -1,0 +1,304 @@
+//! Building a simulation from its scene: the DEM engine, its contact model
+//! and walls, the poured batch, the spray zone and tube tracking, the
+//! settling, and the gas and its coupling when the gas starts.
+
+//! 5. `gas`: one gas step (momentum, pressure, temperature, humidity).
+//!
+//! A scene without gas runs only the DEM and spray stages; one without a
+//! spray skips those; a stage that is not in the scene costs nothing.
+//!
+//! Before the coupled run the batch is poured into the apparatus and
+//! settled under gravity with the gas off ([`Simulation::settle`]).
+
+use crate::apparatus::{self, Apparatus};
+use crate::error::SceneError;
+use crate::heat::Heat;
+use crate::scene::{Scene, WallKey};
+use granflow_contact::{ContactModel, Material, WallMaterial};
+use granflow_coupling::{Coupling, CouplingConfig};
+use granflow_dem::fill::random_fill;
+use granflow_dem::{Dem, DemConfig, Leaving, Particles};
+use granflow_drag::DragModel;
+use granflow_gas::{Gas, GasConfig};
+use granflow_spray::{
+    LevelDeposition, Levels, Membership, Refusal, ResidenceTracker, Shape, SprayZone,
+};
+use nalgebra::Vector3;
+use std::time::Instant;
+
+use super::*;
+
+/// The DEM configuration of a scene.
+pub fn dem_config(scene: &Scene, app: &Apparatus) -> Result<DemConfig, SceneError> {
+    let m = &scene.material;
+    let material = Material::from_shear_modulus(m.shear_modulus, m.poisson_ratio)
+        .map_err(|e| SceneError::physics("material", e))?;
+    let mut cfg = DemConfig::new(
+        scene.scene.dem_dt,
+        scene.contact.skin,
+        app.domain.0,
+        app.domain.1,
+        material,
+    );
+    cfg.gravity = Vector3::new(0.0, 0.0, -9.81);
+    cfg.wall = match scene.contact.walls {
+        WallKey::Rigid => WallMaterial::Rigid,
+        WallKey::ParticleMaterial => WallMaterial::Elastic(material),
+    };
+    cfg.leaving = Leaving::Error;
+    cfg.sort_every = scene.contact.sort_every;
+    cfg.rotation = scene.particles.rotation;
+    Ok(cfg)
+}
+
+/// The contact model of a scene.
+pub fn contact_model(scene: &Scene) -> Result<ContactModel, SceneError> {
+    ContactModel::new(scene.contact.spec(&scene.material))
+        .map_err(|e| SceneError::physics("contact model", e))
+}
+
+/// The batch poured at random into the apparatus's fill region, clear of
+/// the walls (deterministic for the scene's seed).
+pub fn pour(scene: &Scene, app: &Apparatus) -> Result<Particles, SceneError> {
+    let sizes = scene.sizes();
+    let total: f64 = sizes.iter().map(|s| s[1]).sum();
+    let mut cumulative = Vec::new();
+    let mut acc = 0.0;
+    for s in &sizes {
+        acc += s[1] / total;
+        cumulative.push((acc, 0.5 * s[0]));
+    }
+    let mut p = Particles::new();
+    let gap = 0.02 * scene.max_diameter();
+    random_fill(
+        &mut p,
+        &app.walls,
+        app.fill.0,
+        app.fill.1,
+        scene.particles.count,
+        |rng| {
+            let u = rng.next_f64();
+            cumulative
+                .iter()
+                .find(|c| u < c.0)
+                .map_or(cumulative[cumulative.len() - 1].1, |c| c.1)
+        },
+        scene.particles.density,
+        gap,
+        scene.scene.seed,
+    )
+    .map_err(|e| SceneError::value("particles.count", scene.particles.count, format!("the batch does not fit the fill region ({e}); raise filling.height or lower the count")))?;
+    Ok(p)
+}
+
+pub(crate) fn spray_state(
+    scene: &Scene,
+    app: &Apparatus,
+    n: usize,
+) -> Result<Option<Spray>, SceneError> {
+    if !scene.spray.enabled {
+        return Ok(None);
+    }
+    let e = |e| SceneError::physics("spray", e);
+    let membership = scene.spray.membership.membership();
+    let tracker = ResidenceTracker::new(n, membership, 1).map_err(e)?;
+    let levels = LevelDeposition::new(
+        app.spray_zone.clone(),
+        Levels::Count(scene.spray.levels),
+        Refusal::PassOn,
+    )
+    .map_err(e)?;
+    Ok(Some(Spray {
+        zone: app.spray_zone.clone(),
+        tracker,
+        levels,
+        deposited: vec![0.0; n],
+        totals: LiquidTotals::default(),
+        in_zone: 0,
+        refuses: vec![false; n],
+    }))
+}
+
+/// The draft tube's bore as a zone (a cylinder from its lower rim up), to
+/// count entries into the tube and the cycle times between them.
+pub fn tube_zone(app: &Apparatus) -> Option<SprayZone> {
+    app.tube.map(|t| {
+        SprayZone::new(
+            Vector3::new(0.0, 0.0, t.bottom),
+            Vector3::z(),
+            Shape::Cylinder {
+                radius: t.inner,
+                length: t.top - t.bottom,
+            },
+        )
+        .expect("a validated tube makes a valid zone")
+    })
+}
+
+impl Simulation {
+    /// Build the apparatus, pour the batch and set up a DEM-only engine
+    /// (the gas starts with [`Simulation::start_gas`]).
+    pub fn new(scene: Scene) -> Result<Self, SceneError> {
+        let apparatus = Apparatus::build(&scene)?;
+        let particles = pour(&scene, &apparatus)?;
+        let dem = Dem::new(
+            particles,
+            apparatus.walls.clone(),
+            contact_model(&scene)?,
+            dem_config(&scene, &apparatus)?,
+        )
+        .map_err(|e| SceneError::physics("dem", e))?;
+        Self::from_dem(scene, apparatus, dem)
+    }
+
+    /// A simulation around an existing DEM (a restored or settled one).
+    pub fn from_dem(scene: Scene, apparatus: Apparatus, dem: Dem) -> Result<Self, SceneError> {
+        let n = dem.particles.len();
+        let spray = spray_state(&scene, &apparatus, n)?;
+        let tube_tracker = tube_zone(&apparatus)
+            .map(|_| ResidenceTracker::new(n, Membership::Centre, 1))
+            .transpose()
+            .map_err(|e| SceneError::physics("draft tube tracker", e))?;
+        let p = &dem.particles;
+        let (mut d, mut m) = (vec![0.0; n], vec![0.0; n]);
+        for i in 0..n {
+            let id = p.id[i] as usize;
+            if id >= n {
+                return Err(SceneError::physics(
+                    "heat",
+                    format!("particle id {id} beyond the batch of {n}"),
+                ));
+            }
+            d[id] = 2.0 * p.radius[i];
+            m[id] = p.mass[i];
+        }
+        let mut heat = Heat::new(&scene, &d, &m, apparatus.gas_density)?;
+        if let Some(h) = &mut heat {
+            h.set_exchange_every(scene.heat.exchange_every);
+        }
+        Ok(Self {
+            scene,
+            apparatus,
+            engine: Engine::Dem(dem),
+            spray,
+            tube_tracker,
+            heat,
+            timers: StageTimes::default(),
+            time: 0.0,
+            settle_time: 0.0,
+            settle_wall_s: 0.0,
+            dem_steps: 0,
+            intervals: 0,
+            last: IntervalState::default(),
+            pos_by_id: vec![Vector3::zeros(); n],
+            radius_by_id: vec![0.0; n],
+            slot_by_id: Vec::new(),
+        })
+    }
+
+    /// RMS particle speed (m/s).
+    pub fn rms_speed(&self) -> f64 {
+        let v = &self.dem().particles.velocity;
+        (v.iter().map(|v| v.norm_squared()).sum::<f64>() / v.len().max(1) as f64).sqrt()
+    }
+
+    /// Settle the poured batch under gravity with the gas off: until the
+    /// RMS speed is below `filling.settle_rms` after at least
+    /// `filling.min_time`, or `filling.max_time`. Returns the settling
+    /// time (s).
+    pub fn settle(&mut self, mut progress: impl FnMut(f64, f64) + Send) -> Result<f64, SceneError> {
+        let f = &self.scene.filling;
+        let (min, max, rms) = (f.min_time, f.max_time, f.settle_rms);
+        let dt = self.scene.scene.dem_dt;
+        let chunk = (1e-3 / dt).round().max(1.0) as usize;
+        let mut t = self.settle_time;
+        let dem = self.engine.dem_mut();
+        rayon::scope(|_| -> Result<(), SceneError> {
+            loop {
+                let speed = {
+                    let v = &dem.particles.velocity;
+                    (v.iter().map(|v| v.norm_squared()).sum::<f64>() / v.len().max(1) as f64).sqrt()
+                };
+                progress(t, speed);
+                if t >= max - 0.5 * dt || (t >= min - 0.5 * dt && speed < rms) {
+                    return Ok(());
+                }
+                let steps = chunk.min(((max - t) / dt).round().max(1.0) as usize);
+                let t0 = Instant::now();
+                dem.run(steps)
+                    .map_err(|e| SceneError::physics("dem (settling)", e))?;
+                self.timers.dem += t0.elapsed().as_secs_f64();
+                t += steps as f64 * dt;
+            }
+        })?;
+        self.settle_time = t;
+        Ok(t)
+    }
+
+    /// The gas configuration of the scene.
+    pub fn gas_config(&self) -> Result<GasConfig, SceneError> {
+        let mut g = GasConfig::air_75c(self.scene.scene.gas_dt);
+        g.density = self.apparatus.gas_density;
+        g.viscosity = apparatus::gas_viscosity(&self.scene)?;
+        g.gravity = Vector3::new(0.0, 0.0, -9.81);
+        g.model = self.scene.gas.model.form();
+        g.max_substeps = self.scene.gas.max_substeps;
+        g.pressure_tolerance = self.scene.gas.pressure_tolerance;
+        g.divergence_tolerance = self.scene.gas.divergence_tolerance;
+        g.pressure_relaxation = self.scene.gas.pressure_relaxation;
+        g.pressure_coarsening = self.scene.gas.pressure_coarsening.coarsening();
+        Ok(g)
+    }
+
+    /// Build the gas on the apparatus's mesh (inlet at the ramp's start)
+    /// with the nozzle installed.
+    pub fn build_gas(&mut self) -> Result<Gas, SceneError> {
+        let frac = self.ramp_fraction(self.time + self.scene.scene.gas_dt);
+        let mut gas = Gas::new(
+            self.apparatus.mesh.clone(),
+            self.apparatus.boundaries(frac),
+            self.gas_config()?,
+        )
+        .map_err(|e| SceneError::physics("gas", e))?;
+        self.apparatus.install_nozzle(&mut gas)?;
+        if let Some(h) = &mut self.heat {
+            h.install(&mut gas);
+        }
+        Ok(gas)
+    }
+
+    /// The coupling configuration of the scene.
+    pub fn coupling_config(&self) -> CouplingConfig {
+        CouplingConfig {
+            drag: DragModel::new(self.scene.gas.drag.law()),
+            model: self.scene.gas.model.form(),
+            void_fraction: self.scene.gas.void_fraction.method(),
+            eps_min: self.scene.gas.eps_min,
+            interval: self.scene.interval(),
+            drag_update: self.scene.gas.drag_update.update(),
+            implicit_drag: self.scene.gas.implicit_drag,
+        }
+    }
+
+    /// Start the gas (scenes with gas): the coupled run begins.
+    pub fn start_gas(&mut self) -> Result<(), SceneError> {
+        if !self.scene.gas.enabled || self.coupled() {
+            return Ok(());
+        }
+        let gas = self.build_gas()?;
+        let cfg = self.coupling_config();
+        let placeholder = Engine::Dem(self.placeholder_dem()?);
+        let Engine::Dem(dem) = std::mem::replace(&mut self.engine, placeholder) else {
+            unreachable!("checked: not coupled");
+        };
+        let c = Coupling::new(dem, gas, cfg).map_err(|e| SceneError::physics("coupling", e))?;
+        if let Some(h) = &mut self.heat {
+            h.start(&c.gas);
+        }
+        self.engine = Engine::Coupled(Box::new(c));
+        // The stage timers count the coupled run; the settling is apart.
+        self.settle_wall_s += self.timers.dem;
+        self.timers = StageTimes::default();
+        Ok(())
+    }
+}
