@@ -12,7 +12,8 @@ use super::*;
 pub struct SceneSection {
     /// The apparatus kind.
     pub kind: Kind,
-    /// A name for the outputs (default: the kind).
+    /// A name for the outputs (default: the kind): letters, digits, `-`,
+    /// `_` and `.` (not leading), as it becomes part of a folder name.
     #[serde(default)]
     pub name: String,
     /// Seed of the filling (results are deterministic for a seed).
