@@ -11,7 +11,7 @@
 //! (the solver's default is 2), each optionally with the smoother's
 //! over-relaxation factor, `2:1.25` (1 by default, Gauss-Seidel), and
 //! optionally the coarsening, `2:1.25:connected` (`blocks` by default), `TOL` the relative tolerance of the CG
-//! (the scenes' default is 1e-6, 1e-8 until 2026-12-17); both may be comma-separated lists, and
+//! (the scenes' default is 1e-6); both may be comma-separated lists, and
 //! every combination with every `D` is run. The last column is the largest difference
 //! of the gas velocity on the faces from the first row's, over the first
 //! row's largest speed, at the end of the steps: the error a setting adds,

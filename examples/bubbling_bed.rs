@@ -15,6 +15,9 @@
 //! The end also gives the gas step's split by stage and its mean CG
 //! iterations and sub-steps, and a hash of the gas's velocities and
 //! pressure (the same hash from two builds means the same bits).
+//!
+//! `-- 10000 0.3` takes 95 s on 2 cores (about 55 s of pour and settle,
+//! 40 s of stepping); the default 2 s, about 5 minutes.
 
 #[path = "../benches/engine_timing/mod.rs"]
 mod engine_timing;

@@ -4,6 +4,9 @@
 //! time, for `benches/peers/icofoam_cavity.sh`.
 //!
 //! `cargo run --release --example cavity_run -- RE N T_MAX`
+//!
+//! Takes about a minute on 2 cores at Re 1000 on 64 x 64 cells with
+//! T_MAX 80 s (15,688 steps to the steady state).
 
 fn main() {
     let a: Vec<f64> = std::env::args()

@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release --example contact_worked_numbers`
 //!
-//! Takes about a second: 64 pair impacts through the contact harness on 2 cores.
+//! Takes well under a second on 2 cores.
 
 use granflow_contact::{
     ContactModel, ContactSpec, DampingMapping, Hertz, MindlinNoSlip, NormalLaw, NormalShape,

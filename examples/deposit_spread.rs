@@ -14,7 +14,7 @@
 //!
 //! `cargo run --release --example deposit_spread -- residence.csv`
 //!
-//! Takes under a second for a 45,000-particle run on 2 cores.
+//! Takes under a second on 2 cores for a 45,000-particle run.
 
 use std::error::Error;
 

@@ -6,7 +6,8 @@
 //!
 //! `granflow verify fluidization-curve --json | cargo run --release --example fluidization_plot -- OUT.png`
 //!
-//! Takes under a second for the plot (the `verify fluidization-curve` it reads takes a few minutes) on 2 cores.
+//! Takes under a second on 2 cores for the plot; the `granflow verify`
+//! it reads prints its own cost per case.
 
 use granflow_drag::correlations::{
     Suspension, ergun_pressure_gradient, minimum_fluidization_wen_yu,

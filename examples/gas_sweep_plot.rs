@@ -5,7 +5,8 @@
 //!
 //! `granflow verify poiseuille scalar-advection-diffusion --sweep --json | cargo run --release --example gas_sweep_plot -- OUT.png`
 //!
-//! Takes under a second for the plot (the `verify --sweep` it reads takes about a minute) on 2 cores.
+//! Takes under a second on 2 cores for the plot; the `granflow verify`
+//! it reads prints its own cost per case.
 
 use plotters::prelude::*;
 use std::io::Read;

@@ -8,7 +8,7 @@
 //!
 //! `cargo run --release --example spray_study_plots -- RUN_DIR PREFIX`
 //!
-//! Takes a few seconds on 2 cores.
+//! Takes about a second on 2 cores for the quick Wurster's folder.
 
 use std::path::Path;
 

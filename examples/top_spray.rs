@@ -5,6 +5,9 @@
 //!
 //! `cargo run --release --example top_spray -- [SCENE] [SECONDS]`
 //! (default: `scenes/top_spray_quick.toml`, 0.2 s after the settling)
+//!
+//! Takes about 4 minutes on 2 cores with the defaults: the pour and settle
+//! of 6,000 particles, then 0.2 s coupled.
 
 use granflow::output::series;
 use granflow::{Scene, Simulation};

@@ -13,8 +13,8 @@
 #            window-to-window scatter a variant's difference must exceed;
 #   dt4/, beetstra/, centre/, ptol8/   the scene with one key changed (DEM
 #            step 4e-6 s, Beetstra drag, the void fraction at the centre, the
-#            pressure solve's relative tolerance 1e-8, the default until
-#            2026-12-17, for 1e-6), each SPAN s
+#            pressure solve's relative tolerance 1e-8, against the
+#            default 1e-6), each SPAN s
 #            from the same state;
 # then the table of the windows (benches/fork_window.rs) as ROOT/windows.md.
 # Each run's log is ROOT/NAME.log. The runs go one after another (a second

@@ -354,8 +354,8 @@ fn d_substeps() -> u32 {
     8
 }
 
-/// 1e-6, a quarter fewer CG iterations than the 1e-8 of the scenes until
-/// 2026-12-17 (the full Wurster: 14.9 against 20.0 a gas step). Against
+/// 1e-6, a quarter fewer CG iterations than 1e-8 (the full Wurster: 14.9
+/// against 20.0 a gas step). Against
 /// 1e-8 it moved the fluidization curve's u_mf by 3e-8 of its value and
 /// the coupled packed bed's pressure gradient by at most 8.5e-9 (`granflow
 /// verify fluidization-curve packed-bed-coupled`, both ways), the face

@@ -168,8 +168,8 @@ pub(super) fn run(_: &Options) -> Vec<Quantity> {
 }
 
 /// The bound on the Wurster's pass-time CV over the top-spray's. Measured
-/// 0.43 / 0.75 = 0.57 (from the checkpoints made on 2026-12-17; 0.46 /
-/// 0.74 = 0.62 from the earlier ones). The standard error of a CV from n
+/// 0.43 / 0.75 = 0.57 (from the checkpoints in `tests/data/contrast/`;
+/// 0.46 / 0.74 = 0.62 from checkpoints made at a tolerance of 1e-8). The standard error of a CV from n
 /// samples is about `CV sqrt((1 + 2 CV^2) / 2n)`: 0.031 for the Wurster's
 /// 128 passes and 0.041 for the top-spray's 357, so the ratio is 0.57 +-
 /// 0.05; 0.8 sits 4.5 standard errors above it (a change of the engine
