@@ -66,13 +66,7 @@ impl Scene {
             r,
             "m (at most the smallest particle radius)",
         )?;
-        if !(h.solids_fraction >= 0.0 && h.solids_fraction < 1.0) {
-            return Err(SceneError::value(
-                "heat.solids_fraction",
-                h.solids_fraction,
-                "expected a mass fraction in [0, 1)",
-            ));
-        }
+        self.validate_heat_shares()?;
         if h.exchange_every == 0 || h.exchange_every > 1000 {
             return Err(SceneError::value(
                 "heat.exchange_every",
@@ -97,13 +91,6 @@ impl Scene {
                 ),
             ));
         }
-        range(
-            "heat.wall_coefficient",
-            h.wall_coefficient,
-            0.0,
-            1.0e4,
-            "W/(m2 K) (0: adiabatic walls)",
-        )?;
         t_range(
             "heat.wall_temperature",
             h.wall_temperature.unwrap_or(self.gas.temperature),
@@ -113,17 +100,6 @@ impl Scene {
                 "heat.moisture_bins",
                 h.moisture_bins,
                 "expected 1 to 10,000",
-            ));
-        }
-        if let Some(t) = h
-            .moisture_times
-            .iter()
-            .find(|t| !(t.is_finite() && **t >= 0.0))
-        {
-            return Err(SceneError::value(
-                "heat.moisture_times",
-                t,
-                "expected times of 0 s or more",
             ));
         }
         Ok(())
@@ -153,6 +129,15 @@ impl Scene {
             }
         }
         above("heat.film_thickness", h.film_thickness, 0.0, 0.05, "m")?;
+        self.validate_heat_shares()?;
+        Ok(())
+    }
+
+    /// The heat keys whose range does not depend on the gas: the
+    /// suspension's solids fraction, the wall coefficient and the moisture
+    /// histograms' times; checked with or without heat.
+    fn validate_heat_shares(&self) -> Result<(), SceneError> {
+        let h = &self.heat;
         if !(h.solids_fraction >= 0.0 && h.solids_fraction < 1.0) {
             return Err(SceneError::value(
                 "heat.solids_fraction",
@@ -165,7 +150,7 @@ impl Scene {
             h.wall_coefficient,
             0.0,
             1.0e4,
-            "W/(m2 K)",
+            "W/(m2 K) (0: adiabatic walls)",
         )?;
         if let Some(t) = h
             .moisture_times
