@@ -408,19 +408,32 @@ fn probe_poured(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// The probe of a checkpoint of the scene: per round, coupled gas
-/// intervals stepped as the run steps them, from the checkpoint's state;
+/// The probe of a checkpoint of the scene (or of a variant of it, as
+/// `granflow run --fork` takes one): per round, coupled gas intervals
+/// stepped as the run steps them, from the checkpoint's state;
 /// the whole run's and the rest's wall time as the range over the rounds.
 fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), SceneError> {
-    let mut sim = crate::checkpoint::read(path, scene.clone())?;
+    // As a fork: the scene may change the keys a variant may (its pressure
+    // solve's settings, the DEM step, the drag), and the probe steps the
+    // checkpoint's state with the scene's own.
+    let (mut sim, forked) = crate::checkpoint::read_fork(path, scene.clone())?;
+    if !forked.is_empty() {
+        let _ = writeln!(
+            o,
+            "the checkpoint's state stepped with this scene's {}",
+            forked.join("; ")
+        );
+    }
     let from = sim.time;
     sim.start_gas()?;
     let intervals = (scene.scene.startup + scene.scene.duration) / scene.scene.gas_dt;
     let left = ((scene.scene.startup + scene.scene.duration - from) / scene.scene.gas_dt).max(0.0);
-    // About a second of stepping a round on the full scenes, at least 2
-    // intervals.
+    // One interval not timed (the restore's first list builds, the gas's
+    // first solve from the stored pressure), then rounds of about 2e7
+    // particle-steps (4 intervals of the full Wurster), at least 2.
+    sim.step()?;
     let g =
-        (2e6 / (scene.particles.count as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
+        (2e7 / (scene.particles.count as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
     let (mut per, mut rates) = (Vec::new(), Vec::new());
     for _ in 0..PROBE_ROUNDS {
         let s0 = sim.particle_steps();
