@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 steps=${1:-30}
-gas_bin=$(cargo bench -q -p granflow-gas --no-run --bench gas_bed_timing --message-format=json 2>/dev/null | python3 -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "gas_bed_timing"][-1])')
+gas_bin=$(bash benches/bench_bin.sh gas_bed_timing granflow-gas)
 for n in 20 25 30 35 37; do
   for pre in multigrid jacobi; do
     for t in 1 2; do

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-use granflow_contact::{PairProperties, Sphere, hertz_impact, rayleigh_time_step};
+use granflow_contact::{HertzImpact, PairProperties, Sphere, hertz_impact, rayleigh_time_step};
 use granflow_drag::SingleSphere;
 use granflow_drag::correlations::{Suspension, minimum_fluidization_wen_yu, terminal_velocity};
 
@@ -62,8 +62,9 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
         scene.particles.count,
         scene.batch_mass()
     );
-    contact_section(scene, &mut o)?;
-    time_step_table(scene, &mut o)?;
+    let scales = ContactScales::of(scene)?;
+    contact_section(scene, &scales, &mut o);
+    time_step_table(scene, &scales, &mut o)?;
     let app = Apparatus::build(scene)?;
     gas_section(scene, &app, &mut o)?;
     if scene.heat.enabled {
@@ -102,12 +103,31 @@ fn smallest_sphere(scene: &Scene) -> Result<Sphere, SceneError> {
         .map_err(|e| SceneError::physics("particles", e))
 }
 
+/// The smallest particle's contact time scales, which the contact lines
+/// and the time-step table share.
+struct ContactScales {
+    small: Sphere,
+    /// The Rayleigh step (s).
+    ray: f64,
+    /// The Hertz contact of two at [`IMPACT_SPEED`].
+    hz: HertzImpact,
+}
+
+impl ContactScales {
+    fn of(scene: &Scene) -> Result<Self, SceneError> {
+        let small = smallest_sphere(scene)?;
+        let pair = PairProperties::particle_particle(&small, &small);
+        Ok(Self {
+            small,
+            ray: rayleigh_time_step(&small),
+            hz: hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?,
+        })
+    }
+}
+
 /// The Rayleigh step and the Hertz contact at [`IMPACT_SPEED`].
-fn contact_section(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
-    let small = smallest_sphere(scene)?;
-    let ray = rayleigh_time_step(&small);
-    let pair = PairProperties::particle_particle(&small, &small);
-    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
+fn contact_section(scene: &Scene, c: &ContactScales, o: &mut String) {
+    let (small, ray, hz) = (&c.small, c.ray, &c.hz);
     let dt = scene.scene.dem_dt;
     let _ = writeln!(o, "contact:");
     let _ = writeln!(
@@ -123,17 +143,13 @@ fn contact_section(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
         hz.max_overlap,
         100.0 * hz.max_overlap / (2.0 * small.radius())
     );
-    Ok(())
 }
 
 /// The restitution achieved at four DEM steps, through the contact
 /// harness (worst of four contact phases at 1 and 11 m/s).
-fn time_step_table(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
+fn time_step_table(scene: &Scene, c: &ContactScales, o: &mut String) -> Result<(), SceneError> {
     let m = &scene.material;
-    let small = smallest_sphere(scene)?;
-    let ray = rayleigh_time_step(&small);
-    let pair = PairProperties::particle_particle(&small, &small);
-    let hz = hertz_impact(&pair, IMPACT_SPEED).map_err(|e| SceneError::physics("contact", e))?;
+    let (small, ray, hz) = (c.small, c.ray, &c.hz);
     let _ = writeln!(
         o,
         "  time step choice (the paper's particles: restitution achieved in a pair impact through the contact harness, worst of four contact phases, against the requested {}):",

@@ -467,7 +467,7 @@ fn nozzle(scene: &Scene, mesh: &Mesh, rho: f64) -> Result<Nozzle, SceneError> {
         cells.push(home);
         cells.sort_unstable();
     }
-    let exit_velocity = n.flow_rate / n.exit_area;
+    let exit_velocity = scene.nozzle_exit_velocity();
     Ok(Nozzle {
         tip,
         axis,
