@@ -141,7 +141,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let mut no_spray = restore()?;
     no_spray.spray = None;
-    no_spray.tube_tracker = None;
+    no_spray.tube_trackers.clear();
     let a = time("spray zone and tube off", &mut no_spray, intervals)?;
     let mut no_rot = restore()?;
     no_rot.engine.dem_mut().set_rotation(false);
@@ -159,7 +159,7 @@ fn timed_main() -> Result<(), Box<dyn std::error::Error>> {
         let mut d = Simulation::from_dem(dem_scene, s.apparatus.clone(), dem)?;
         d.time = s.time;
         d.spray = None;
-        d.tube_tracker = None;
+        d.tube_trackers.clear();
         time("gas, spray and tube off", &mut d, intervals)?
     };
     println!(

@@ -102,13 +102,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (t.gap, ri),
         ]);
     }
-    if a.nozzle.body_diameter > 0.0 {
-        let rb = 0.5 * a.nozzle.body_diameter;
-        profiles.push(vec![
-            (0.0, rb),
-            (a.nozzle.tip_height, rb),
-            (a.nozzle.tip_height, 0.0),
-        ]);
+    if let Some(n) = a.nozzle.as_ref().filter(|n| n.body_diameter > 0.0) {
+        let rb = 0.5 * n.body_diameter;
+        profiles.push(vec![(0.0, rb), (n.tip_height, rb), (n.tip_height, 0.0)]);
     }
     let mut soup = granflow_walls::stl::TriangleSoup::default();
     for pr in &profiles {

@@ -65,17 +65,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     study_plots::passes_png(
         Path::new(&out("passes")),
         name,
-        apparatus.tube.map(|_| tube.as_slice()),
+        apparatus.tube().map(|_| tube.as_slice()),
         &pick("spray"),
         &column(&read("pass_durations.csv")?, 0),
         &study::passes_histogram(&passes),
     )?;
-    if let (Some(t), Ok(text)) = (apparatus.tube, read("jet_axis.csv")) {
+    if let (Some(t), Some(n), Ok(text)) =
+        (apparatus.tube(), apparatus.nozzle(), read("jet_axis.csv"))
+    {
         // Layer centres at (k + 1/2) dz: the first row's height is dz / 2.
         let dz = 2.0 * column(&text, 1).first().ok_or("empty jet_axis.csv")?;
         let samples = jet::parse(&text);
         let (gas, par) = jet::average(&samples, startup).ok_or("no jet samples")?;
-        let from = jet::background_from(t.bottom, t.top, apparatus.nozzle.tip.z, dz);
+        let from = jet::background_from(t.bottom, t.top, n.tip.z, dz);
         let d = jet::decay(&gas, dz, from);
         study_plots::jet_png(
             Path::new(&out("jet_axis")),

@@ -227,9 +227,8 @@ fn gas_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), Sce
     for (k, z) in app.zones.iter().enumerate() {
         let _ = writeln!(
             o,
-            "  plate zone {k}: r {:.4}-{:.4} m, {:.2} m/s = {:.2} u_mf, {:.5} m3/s ({:.1} m3/h), faces {:.5} m2 for {:.5} m2, porosity {}",
-            z.radii.0,
-            z.radii.1,
+            "  plate zone {k}: {}, {:.2} m/s = {:.2} u_mf, {:.5} m3/s ({:.1} m3/h), faces {:.5} m2 for {:.5} m2, porosity {}",
+            z.label,
             z.velocity,
             z.velocity / umf,
             z.flow,
@@ -239,23 +238,51 @@ fn gas_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), Sce
             z.porosity
         );
     }
-    let mach = app.nozzle.exit_velocity / scene.nozzle_sound_speed();
     let _ = writeln!(
         o,
-        "  plate flow               {:.5} m3/s ({:.1} m3/h); nozzle {:.3e} m3/s ({:.2} m3/h) at {:.1} m/s (Mach {mach:.2}), thrust {:.4} N over {} cells",
+        "  plate flow               {:.5} m3/s ({:.1} m3/h)",
         app.plate_flow(),
-        app.plate_flow() * 3600.0,
-        app.nozzle.flow,
-        app.nozzle.flow * 3600.0,
-        app.nozzle.exit_velocity,
-        app.nozzle.thrust,
-        app.nozzle.momentum_cells.len()
+        app.plate_flow() * 3600.0
     );
-    if mach > MACH_WARNING {
+    for n in &app.nozzles {
+        let mach = n.exit_velocity / scene.nozzle_sound_speed();
         let _ = writeln!(
             o,
-            "  warning: the nozzle's exit is at Mach {mach:.2} (above {MACH_WARNING}): the jet enters as an incompressible momentum source ({:.4} N), which stands in for a compressible jet; its expansion near the tip is not modelled",
-            app.nozzle.thrust
+            "  nozzle {:?}: tip ({:.4}, {:.4}, {:.4}) m along ({:.3}, {:.3}, {:.3}), {:.3e} m3/s ({:.2} m3/h) at {:.1} m/s (Mach {mach:.2}), thrust {:.4} N over {} cells, suspension {:.3e} kg/s",
+            n.name,
+            n.tip.x,
+            n.tip.y,
+            n.tip.z,
+            n.axis.x,
+            n.axis.y,
+            n.axis.z,
+            n.flow,
+            n.flow * 3600.0,
+            n.exit_velocity,
+            n.thrust,
+            n.momentum_cells.len(),
+            n.suspension_rate
+        );
+        if mach > MACH_WARNING {
+            let _ = writeln!(
+                o,
+                "  warning: the nozzle {:?}'s exit is at Mach {mach:.2} (above {MACH_WARNING}): the jet enters as an incompressible momentum source ({:.4} N), which stands in for a compressible jet; its expansion near the tip is not modelled",
+                n.name, n.thrust
+            );
+        }
+    }
+    for z in &app.spray_zones {
+        let _ = writeln!(
+            o,
+            "  zone {:?}: {:?} from nozzle {:?}, {}",
+            z.name,
+            z.zone.shape(),
+            app.nozzles[z.nozzle].name,
+            if z.deposit {
+                format!("deposits on {} levels", z.levels)
+            } else {
+                "probe (residence only)".into()
+            }
         );
     }
     Ok(())
@@ -315,10 +342,13 @@ fn mesh_section(scene: &Scene, app: &Apparatus, o: &mut String) {
         mesh.open_cells(),
         app.closed_faces
     );
-    if let Some(t) = app.tube {
+    for t in &app.tubes {
         let _ = writeln!(
             o,
-            "draft tube: bore {:.4} m, rims at {:.4} and {:.4} m; {:.1} cells across the bore",
+            "draft tube {:?}: axis at ({:.4}, {:.4}) m, bore {:.4} m, rims at {:.4} and {:.4} m; {:.1} cells across the bore",
+            t.name,
+            t.centre.0,
+            t.centre.1,
             2.0 * t.inner,
             t.bottom,
             t.top,

@@ -93,6 +93,22 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Write a scene's bodies of revolution as binary STL files: the
+    /// chamber's profile (a vessel, its normals pointing in) and each draft
+    /// tube (a closed insert), to start an apparatus of one's own from.
+    Stl {
+        /// The scene file.
+        scene: PathBuf,
+        /// Folder to write into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// Segments around the axis.
+        #[arg(long, default_value_t = 192)]
+        around: usize,
+        /// Longest piece along a meridian (m).
+        #[arg(long, default_value_t = 0.005)]
+        step: f64,
+    },
     /// Markdown tables from the JSON lines of `granflow verify --json`.
     Report {
         /// File of JSON lines (`-` for standard input).
@@ -211,6 +227,40 @@ fn run_scene(scene: Result<Scene, SceneError>, opts: &RunOptions) -> ExitCode {
     }
 }
 
+fn write_stl(scene: &std::path::Path, out: &std::path::Path, around: usize, step: f64) -> ExitCode {
+    let scene = match Scene::from_file(scene) {
+        Ok(s) => s,
+        Err(e) => return fail(&e),
+    };
+    let parts = match granflow::apparatus::export::revolved(&scene, around, step) {
+        Ok(p) => p,
+        Err(e) => return fail(&SceneError::physics("stl export", e)),
+    };
+    if let Err(e) = std::fs::create_dir_all(out) {
+        return fail(&SceneError::Io {
+            file: out.display().to_string(),
+            message: format!("cannot make the folder: {e}"),
+        });
+    }
+    for p in parts {
+        let path = out.join(&p.file);
+        let bytes = granflow_walls::stl::write_binary(&p.soup);
+        if let Err(e) = granflow::write_atomically(&path, &bytes) {
+            return fail(&SceneError::Io {
+                file: path.display().to_string(),
+                message: format!("cannot write: {e}"),
+            });
+        }
+        println!(
+            "{}: {}, {} triangles",
+            path.display(),
+            p.what,
+            p.soup.triangles.len()
+        );
+    }
+    ExitCode::SUCCESS
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let command = match cli.command {
@@ -285,6 +335,12 @@ fn main() -> ExitCode {
             sweep_knob,
             output,
         } => return report(&input, sweep_knob.as_deref(), output.as_deref()),
+        Command::Stl {
+            scene,
+            out,
+            around,
+            step,
+        } => return write_stl(&scene, &out, around, step),
     };
     if list {
         for c in verify::cases() {

@@ -216,8 +216,13 @@ fn flow_balance(_: &Options) -> Vec<Quantity> {
             Quantity::new(
                 CASE,
                 format!("{name} nozzle flow (m3/s)"),
-                scene.apparatus.nozzle.flow_rate,
-                app.nozzle.flow,
+                scene
+                    .parts()
+                    .nozzles
+                    .iter()
+                    .map(|n| n.flow_rate)
+                    .sum::<f64>(),
+                app.nozzle_flow(),
                 1e-15,
                 wall,
             )

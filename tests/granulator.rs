@@ -251,7 +251,12 @@ fn bad_checkpoints_are_refused() {
     settled_bed.settle(|_, _| {}).expect("settles");
     let bed = checkpoint::to_bytes(&settled_bed);
     let mut other_gas = scene.clone();
-    other_gas.apparatus.nozzle.momentum_radius = 0.004;
+    other_gas
+        .apparatus
+        .nozzle
+        .as_mut()
+        .expect("the Wurster preset has a nozzle")
+        .momentum_radius = 0.004;
     other_gas.gas.ramp_time = 0.01;
     assert!(checkpoint::from_bytes(&bed, other_gas.clone(), "bed.ckpt").is_ok());
     let e = checkpoint::from_bytes(&bytes, other_gas, "run.ckpt")

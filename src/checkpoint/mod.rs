@@ -96,12 +96,21 @@ pub fn to_bytes(sim: &Simulation) -> Vec<u8> {
         }
         None => w.u8(0),
     }
-    match &sim.tube_tracker {
+    match sim.tube_trackers.first() {
         Some(t) => {
             w.u8(1);
             write_tracker(&mut w, &t.state());
         }
         None => w.u8(0),
+    }
+    // The further tubes' and the probes' trackers (as many as the stored
+    // scene has: a scene without them writes none, the format as before).
+    for t in sim.tube_trackers.iter().skip(1) {
+        write_tracker(&mut w, &t.state());
+    }
+    for p in &sim.probes {
+        w.f64(p.start);
+        write_tracker(&mut w, &p.tracker.state());
     }
     // Heat (added within format version 1: a checkpoint without it ends
     // here, and a scene without heat reads it as absent).
@@ -270,6 +279,22 @@ fn restore(
         } else {
             None
         };
+        // As many further tubes and probes as the stored scene has.
+        let written = Scene::parse(&stored, "checkpoint")
+            .map_err(|e| ReadError(format!("its scene: {e}")))?;
+        let parts = written.parts();
+        let mut extra = Vec::new();
+        for _ in 1..parts.tubes.len() {
+            extra.push(read_tracker(r)?);
+        }
+        let mut probe_states = Vec::new();
+        for _ in parts.zones.iter().filter(|z| !z.deposit) {
+            let start = r.f64("probe start")?;
+            probe_states.push((start, read_tracker(r)?));
+        }
+        // The probes continue where the scene's are the stored ones; added
+        // or changed probes start at the restart.
+        let same_probes = written.zone == scene.zone;
         let heat_at = if r.position() < body.len() && r.u8("heat flag")? != 0 {
             Some(r.position())
         } else {
@@ -344,9 +369,28 @@ fn restore(
                 s.totals = totals;
                 s.in_zone = in_zone;
             }
-            if let (Some(tr), Some(t)) = (&mut sim.tube_tracker, tube) {
+            if let (Some(tr), Some(t)) = (sim.tube_trackers.first_mut(), tube) {
                 *tr = ResidenceTracker::from_state(t, granflow_spray::Membership::Centre, 1)
                     .map_err(|e| SceneError::physics("tube tracker (restoring)", e))?;
+            }
+            let mut extra = extra.into_iter();
+            for tr in sim.tube_trackers.iter_mut().skip(1) {
+                if let Some(t) = extra.next() {
+                    *tr = ResidenceTracker::from_state(t, granflow_spray::Membership::Centre, 1)
+                        .map_err(|e| SceneError::physics("tube tracker (restoring)", e))?;
+                }
+            }
+            if same_probes {
+                for (p, (start, t)) in sim.probes.iter_mut().zip(probe_states) {
+                    p.start = start;
+                    p.tracker = ResidenceTracker::from_state(t, membership, 1)
+                        .map_err(|e| SceneError::physics("probe tracker (restoring)", e))?;
+                }
+            } else {
+                let from = time.max(scene.scene.startup);
+                for p in sim.probes.iter_mut() {
+                    p.start = from;
+                }
             }
             match (&mut sim.heat, heat_at.is_some(), coupled) {
                 (Some(h), true, _) => {

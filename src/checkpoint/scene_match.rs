@@ -119,10 +119,16 @@ pub(super) fn refused_differences(
     fork: bool,
 ) -> Option<String> {
     let within = |k: &str, list: &[&str]| list.iter().any(|m| key_matches(k, m));
+    // Probe zones do not act on the particles: a list of probes only may
+    // be added or changed on any restart (they start there).
+    let probes_only =
+        |t: &str| Scene::parse(t, "checkpoint").is_ok_and(|s| s.zone.iter().all(|z| !z.deposit));
+    let probes_free = probes_only(stored) && probes_only(current);
     let refused: Vec<String> = changed_keys(stored, current)
         .into_iter()
         .filter(|(k, _, _)| {
-            !(within(k, &MAY_CHANGE)
+            !((k == "zone" && probes_free)
+                || within(k, &MAY_CHANGE)
                 || (settled && within(k, &SETTLED_MAY_CHANGE))
                 || (fork && within(k, &FORK_MAY_CHANGE)))
         })

@@ -45,10 +45,10 @@ pub struct JetSample {
 /// Layer height and the number of layers from the tip to the tube's top:
 /// the gas mesh's cell height, so a layer is one layer of cells.
 pub fn layers(sim: &Simulation) -> Option<(f64, usize)> {
-    let t = sim.apparatus.tube?;
+    let t = sim.apparatus.tube()?;
     let g = sim.gas()?;
     let dz = g.mesh().h()[2];
-    let tip = sim.apparatus.nozzle.tip.z;
+    let tip = sim.apparatus.nozzle()?.tip.z;
     let n = ((t.top - tip) / dz).ceil();
     (n >= 1.0).then_some((dz, n as usize))
 }
@@ -56,9 +56,9 @@ pub fn layers(sim: &Simulation) -> Option<(f64, usize)> {
 /// The profile now; `None` without a draft tube or gas.
 pub fn sample(sim: &Simulation) -> Option<JetSample> {
     let (dz, n) = layers(sim)?;
-    let t = sim.apparatus.tube?;
+    let t = sim.apparatus.tube()?.clone();
     let g = sim.gas()?;
-    let tip = sim.apparatus.nozzle.tip;
+    let tip = sim.apparatus.nozzle()?.tip;
     let gas = (0..n)
         .map(|k| {
             g.velocity_at(&Vector3::new(tip.x, tip.y, tip.z + (k as f64 + 0.5) * dz))

@@ -26,6 +26,7 @@ pub mod series;
 pub mod study;
 pub mod study_plots;
 pub mod vtk;
+pub mod zones;
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -185,7 +186,7 @@ impl Output {
         self.write("particles.pvd", &vtk::pvd(&self.particle_files))?;
         if let Some(g) = sim.gas() {
             let name = format!("gas_{k:04}.vti");
-            self.write(&name, &vtk::gas_vti(g))?;
+            self.write(&name, &vtk::gas_vti(g, &sim.apparatus.open_fraction))?;
             self.gas_files.push((sim.time, name));
             self.write("gas.pvd", &vtk::pvd(&self.gas_files))?;
         }
@@ -259,7 +260,7 @@ impl Output {
                     .fold(0.0, f64::max)
             ),
         );
-        if sim.apparatus.tube.is_some() {
+        if !sim.apparatus.tubes.is_empty() {
             let n = sim.dem().particles.len() as f64;
             summary.insert("mean_tube_vz_m_s".into(), json!(mean(&|r| r.tube_vz)));
             summary.insert("mean_annulus_vz_m_s".into(), json!(mean(&|r| r.annulus_vz)));
@@ -270,7 +271,7 @@ impl Output {
             );
         }
         let mut cycles = String::from("source,cycle_time_s\n");
-        if let Some(t) = &sim.tube_tracker {
+        if let Some(t) = sim.tube_trackers.first() {
             let c = t.cycle_times();
             for v in c {
                 let _ = writeln!(cycles, "tube,{v:.6}");
@@ -387,6 +388,7 @@ impl Output {
                 json!(mean_of(s.tracker.cycle_times())),
             );
         }
+        zones::finish(sim, &self.dir, stats_time, &mut cycles, &mut summary)?;
         self.write("cycle_times.csv", cycles.as_bytes())?;
         study::finish(sim, &self.rows, &self.jet, &self.dir, &mut summary)?;
         self.finish_heat(sim, &mut summary)?;

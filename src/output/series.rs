@@ -147,16 +147,26 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
     };
     let (mut in_tube, mut vz_tube, mut flux) = (0usize, 0.0, 0.0);
     let (mut n_ann, mut vz_ann) = (0usize, 0.0);
-    if let Some(t) = sim.apparatus.tube {
-        let len = t.top - t.bottom;
+    // In a tube's bore (the flux summed over the tubes), or in the
+    // annulus: outside every tube's wall, below the highest rim.
+    let tubes = &sim.apparatus.tubes;
+    let rim = tubes
+        .iter()
+        .map(|t| t.top)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !tubes.is_empty() {
         for i in 0..n {
             let x = &p.position[i];
             let vz = p.velocity[i].z;
-            if t.contains(x) {
+            if let Some(t) = tubes.iter().find(|t| t.contains(x)) {
                 in_tube += 1;
                 vz_tube += vz;
-                flux += p.mass[i] * vz / len;
-            } else if x.x * x.x + x.y * x.y > t.outer * t.outer && x.z < t.top {
+                flux += p.mass[i] * vz / (t.top - t.bottom);
+            } else if x.z < rim
+                && tubes
+                    .iter()
+                    .all(|t| t.axis_distance2(x) > t.outer * t.outer)
+            {
                 n_ann += 1;
                 vz_ann += vz;
             }

@@ -108,16 +108,17 @@ pub fn finish(
     summary.insert("passes_histogram".into(), json!(passes));
     let q = |v: &[f64]| json!([quantile(v, 0.1), quantile(v, 0.5), quantile(v, 0.9)]);
     summary.insert("pass_duration_p10_p50_p90_s".into(), q(tr.pass_durations()));
-    let tube_cycles = sim.tube_tracker.as_ref().map(|t| t.cycle_times());
+    let tube_cycles = sim.tube_trackers.first().map(|t| t.cycle_times());
     if let Some(c) = tube_cycles {
         summary.insert("tube_cycle_p10_p50_p90_s".into(), q(c));
     }
-    if let (Some((dz, _)), Some((gas, par)), Some(t)) = (
+    if let (Some((dz, _)), Some((gas, par)), Some(t), Some(n)) = (
         jet::layers(sim),
         jet::average(jets, startup),
-        sim.apparatus.tube,
+        sim.apparatus.tube(),
+        sim.apparatus.nozzle(),
     ) {
-        let from = jet::background_from(t.bottom, t.top, sim.apparatus.nozzle.tip.z, dz);
+        let from = jet::background_from(t.bottom, t.top, n.tip.z, dz);
         let d = jet::decay(&gas, dz, from);
         summary.insert(
             "injection_depth_m".into(),

@@ -181,8 +181,10 @@ fn shift_offsets(xml: &str, shift: usize) -> String {
 }
 
 /// The gas as a `.vti` file: per cell eps, pressure, the cell-centred
-/// interstitial velocity, and whether the cell is blocked.
-pub fn gas_vti(gas: &Gas) -> Vec<u8> {
+/// interstitial velocity, whether the cell is blocked, and its open volume
+/// fraction (`open`: 1 - the walls' solid fraction, 0 where blocked, in the
+/// mesh's interior order; left out when its length is not the cells').
+pub fn gas_vti(gas: &Gas, open: &[f64]) -> Vec<u8> {
     let m = gas.mesh();
     let n = m.n();
     let (lo, h) = (m.lo(), m.h());
@@ -219,6 +221,13 @@ pub fn gas_vti(gas: &Gas) -> Vec<u8> {
         },
     ];
     let mut arrays = arrays;
+    if open.len() == cells.len() {
+        arrays.push(Array {
+            name: "open_fraction".into(),
+            components: 1,
+            values: open.to_vec(),
+        });
+    }
     // Scalars (temperature as T - 273.15 K is written in K).
     for sc in &gas.scalars {
         let (name, shift) = match sc.name.as_str() {

@@ -25,15 +25,45 @@ impl Scene {
         self.apparatus.chamber.last().map_or(0.0, |p| p[0])
     }
 
+    /// Each distributor zone's area (m2): a patch's own; a ring's annulus
+    /// less the patches whose centre lies in it.
+    pub fn distributor_areas(&self) -> Vec<f64> {
+        let zones = &self.apparatus.distributor.zone;
+        let mut inner = 0.0;
+        let mut rings = Vec::new();
+        let mut areas: Vec<f64> = zones
+            .iter()
+            .enumerate()
+            .map(|(k, z)| {
+                if z.is_patch() {
+                    z.patch_area()
+                } else {
+                    rings.push((k, inner, z.outer_radius));
+                    let a = PI * (z.outer_radius.powi(2) - inner * inner);
+                    inner = z.outer_radius;
+                    a
+                }
+            })
+            .collect();
+        for z in zones.iter().filter(|z| z.is_patch()) {
+            let (c, _) = z.patch_circle();
+            let rho = (c[0] * c[0] + c[1] * c[1]).sqrt();
+            if let Some(&(k, _, _)) = rings.iter().find(|r| rho < r.2).or(rings.last()) {
+                areas[k] -= z.patch_area();
+            }
+        }
+        areas
+    }
+
     /// Gas flow the distributor zones pass (m3/s, operating conditions).
     pub fn distributor_flow(&self) -> f64 {
-        let mut inner = 0.0;
-        let mut q = 0.0;
-        for z in &self.apparatus.distributor.zone {
-            q += z.velocity * PI * (z.outer_radius.powi(2) - inner * inner);
-            inner = z.outer_radius;
-        }
-        q
+        self.apparatus
+            .distributor
+            .zone
+            .iter()
+            .zip(self.distributor_areas())
+            .map(|(z, a)| z.velocity * a)
+            .sum()
     }
 
     /// `gas.flow_rate` at operating conditions (m3/s), if given.
@@ -46,10 +76,16 @@ impl Scene {
         })
     }
 
-    /// The nozzle's exit velocity, `flow_rate / exit_area` (m/s).
+    /// The preset nozzle's exit velocity, `flow_rate / exit_area` (m/s;
+    /// a custom scene's first nozzle's, 0 without one).
     pub fn nozzle_exit_velocity(&self) -> f64 {
-        let n = &self.apparatus.nozzle;
-        n.flow_rate / n.exit_area
+        match &self.apparatus.nozzle {
+            Some(n) => n.flow_rate / n.exit_area,
+            None => self
+                .nozzle
+                .first()
+                .map_or(0.0, |n| n.flow_rate / n.exit_area),
+        }
     }
 
     /// The atomizing gas's temperature at the nozzle (K): the heat

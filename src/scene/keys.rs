@@ -18,6 +18,10 @@ pub enum Kind {
     Wurster,
     /// A top-spray granulator: nozzle above the bed, spraying down.
     TopSpray,
+    /// An apparatus of parts only: `[apparatus]` gives the chamber's
+    /// envelope and the plate; nozzles, tubes, zones and walls come from
+    /// `[[nozzle]]`, `[[tube]]`, `[[zone]]` and `[[walls]]`.
+    Custom,
 }
 
 impl Kind {
@@ -26,6 +30,7 @@ impl Kind {
         match self {
             Kind::Wurster => "wurster",
             Kind::TopSpray => "top-spray",
+            Kind::Custom => "custom",
         }
     }
 }
@@ -259,7 +264,9 @@ pub enum ZoneShapeKey {
     /// A full cone from the tip (the paper's).
     #[default]
     Cone,
-    /// A hollow cone between `inner_angle` and `angle`.
+    /// A hollow cone between `inner_angle` and `angle` (`hollow-cone` in
+    /// a file reads as the same).
+    #[serde(alias = "hollow-cone")]
     Bicone,
     /// A cylinder of `radius`.
     Cylinder,

@@ -10,20 +10,25 @@
 //! The tables: `scene` (kind, seed, duration, steps), `particles`,
 //! `material`, `contact` (keys mapping to `granflow-contact`'s sub-models),
 //! `gas`, `apparatus` (chamber profile, distributor zones, draft tube,
-//! nozzle), `spray`, `filling`, `output`, `restart`, `limits`. Defaults are
-//! the seed paper's (Table 1, `../shared/reference/paper-parameters.toml`).
+//! nozzle), `spray`, `filling`, `output`, `restart`, `limits`, and the
+//! parts `[[walls]]`, `[[nozzle]]`, `[[tube]]`, `[[zone]]` (see
+//! [`parts`](Scene::parts)). Defaults are the seed paper's (Table 1,
+//! `../shared/reference/paper-parameters.toml`).
 
 mod apparatus;
 mod derived;
 mod keys;
+mod parts;
 mod physics;
 mod sections;
 mod validate;
 mod validate_apparatus;
 mod validate_heat;
+mod validate_parts;
 
 pub use apparatus::*;
 pub use keys::*;
+pub use parts::*;
 pub use physics::*;
 pub use sections::*;
 
@@ -69,6 +74,21 @@ pub struct Scene {
     /// When a run is stopped as blown up.
     #[serde(default)]
     pub limits: LimitsSection,
+    /// Wall parts: STL files or primitives (`[[walls]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub walls: Vec<WallPart>,
+    /// Nozzles beside the preset's (`[[nozzle]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub nozzle: Vec<NozzlePart>,
+    /// Draft tubes beside the preset's (`[[tube]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tube: Vec<TubePart>,
+    /// Spray zones and probes beside the preset's (`[[zone]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub zone: Vec<ZonePart>,
+    /// The folder of the scene file (STL paths are relative to it).
+    #[serde(skip)]
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 /// The dotted key whose value stands at byte `offset` of a scene's text:
@@ -129,12 +149,30 @@ impl Scene {
             file: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Self::load(&text, &path.display().to_string())
+        let mut s = Self::parse(&text, &path.display().to_string())?;
+        s.base_dir = path.parent().map(|d| d.to_path_buf());
+        s.validate()?;
+        Ok(s)
     }
 
-    /// The scene with every default filled in, as TOML.
+    /// The scene with every default filled in, as TOML; a scene with parts
+    /// beside its preset's ends with them listed as comments.
     pub fn resolved_toml(&self) -> String {
-        toml::to_string(self).unwrap_or_else(|e| format!("# could not echo the scene: {e}\n"))
+        let mut t =
+            toml::to_string(self).unwrap_or_else(|e| format!("# could not echo the scene: {e}\n"));
+        if self.has_listed_parts() || self.scene.kind == Kind::Custom {
+            t.push_str(&self.parts_comment());
+        }
+        t
+    }
+
+    /// Whether the scene lists parts of its own (`[[walls]]`, `[[nozzle]]`,
+    /// `[[tube]]`, `[[zone]]`).
+    pub fn has_listed_parts(&self) -> bool {
+        !(self.walls.is_empty()
+            && self.nozzle.is_empty()
+            && self.tube.is_empty()
+            && self.zone.is_empty())
     }
 
     /// The particle diameters and number fractions.

@@ -40,6 +40,7 @@ impl Scene {
         self.validate_scene()?;
         self.validate_particles()?;
         self.validate_gas()?;
+        self.validate_parts()?;
         self.validate_apparatus()?;
         self.validate_spray()?;
         self.validate_heat()?;

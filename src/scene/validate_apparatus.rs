@@ -54,18 +54,8 @@ impl Scene {
         }
         let plate = 0.5 * a.chamber[0][1];
         let mut inner = 0.0;
+        let mut last_ring = None;
         for (k, z) in zones.iter().enumerate() {
-            let key = format!("apparatus.distributor.zone[{k}].outer_radius");
-            if !(z.outer_radius > inner && z.outer_radius <= plate * (1.0 + 1e-9)) {
-                return Err(SceneError::value(
-                    &key,
-                    z.outer_radius,
-                    format!(
-                        "expected a radius above the previous zone's ({inner} m) and at most the plate's ({plate} m)"
-                    ),
-                ));
-            }
-            inner = z.outer_radius;
             range(
                 &format!("apparatus.distributor.zone[{k}].velocity"),
                 z.velocity,
@@ -80,18 +70,55 @@ impl Scene {
                 1.0,
                 "",
             )?;
+            if z.is_patch() {
+                self.validate_patch(k, plate)?;
+                continue;
+            }
+            let key = format!("apparatus.distributor.zone[{k}].outer_radius");
+            if !(z.outer_radius > inner && z.outer_radius <= plate * (1.0 + 1e-9)) {
+                return Err(SceneError::value(
+                    &key,
+                    z.outer_radius,
+                    format!(
+                        "expected a radius above the previous zone's ({inner} m) and at most the plate's ({plate} m)"
+                    ),
+                ));
+            }
+            inner = z.outer_radius;
+            last_ring = Some(k);
         }
+        let Some(last_ring) = last_ring else {
+            return Err(SceneError::value(
+                "apparatus.distributor.zone",
+                format!("{} patches", zones.len()),
+                "expected at least one ring zone (outer_radius, no centre or polygon) reaching the plate's edge",
+            ));
+        };
         if (inner - plate).abs() > 1e-9 * plate {
             return Err(SceneError::value(
-                &format!(
-                    "apparatus.distributor.zone[{}].outer_radius",
-                    zones.len() - 1
-                ),
+                &format!("apparatus.distributor.zone[{last_ring}].outer_radius"),
                 inner,
                 format!(
                     "expected the last zone to reach the plate's edge, radius {plate} m (apparatus.chamber[0][1] / 2)"
                 ),
             ));
+        }
+        // Patches apart from each other (their holding circles).
+        for (i, z) in zones.iter().enumerate().filter(|(_, z)| z.is_patch()) {
+            let (c, r) = z.patch_circle();
+            for (j, y) in zones[..i].iter().enumerate().filter(|(_, y)| y.is_patch()) {
+                let (cy, ry) = y.patch_circle();
+                let dist = ((c[0] - cy[0]).powi(2) + (c[1] - cy[1]).powi(2)).sqrt();
+                if dist < r + ry {
+                    return Err(SceneError::value(
+                        &format!("apparatus.distributor.zone[{i}]"),
+                        format!("a patch about ({:.4}, {:.4})", c[0], c[1]),
+                        format!(
+                            "it overlaps zone[{j}] (circles of {r:.4} and {ry:.4} m about centres {dist:.4} m apart): patches may not overlap"
+                        ),
+                    ));
+                }
+            }
         }
         if let Some(q) = self.operating_flow_rate() {
             let zq = self.distributor_flow();
@@ -168,9 +195,11 @@ impl Scene {
                     ));
                 }
             }
-            (Kind::TopSpray, None) => {}
+            (Kind::TopSpray | Kind::Custom, None) | (Kind::Custom, Some(_)) => {}
         }
-        let n = &a.nozzle;
+        let Some(n) = &a.nozzle else {
+            return Ok(());
+        };
         if !(n.tip_height > 0.0 && n.tip_height < top) {
             return Err(SceneError::value(
                 "apparatus.nozzle.tip_height",
@@ -241,6 +270,69 @@ impl Scene {
             }
         }
         Ok(())
+    }
+
+    /// A disk or polygon patch of the plate: inside it, of positive area.
+    fn validate_patch(&self, k: usize, plate: f64) -> Result<(), SceneError> {
+        let z = &self.apparatus.distributor.zone[k];
+        let key = |s: &str| format!("apparatus.distributor.zone[{k}].{s}");
+        match (&z.centre, &z.polygon) {
+            (Some(_), Some(_)) => Err(SceneError::value(
+                &key("polygon"),
+                "(given with a centre)",
+                "expected a disk (centre and outer_radius) or a polygon, not both",
+            )),
+            (Some(c), None) => {
+                if !c.iter().all(|x| x.is_finite()) {
+                    return Err(SceneError::value(
+                        &key("centre"),
+                        format!("{c:?}"),
+                        "expected finite components",
+                    ));
+                }
+                above(&key("outer_radius"), z.outer_radius, 0.0, plate, "m")?;
+                let off = (c[0] * c[0] + c[1] * c[1]).sqrt();
+                if off + z.outer_radius > plate * (1.0 + 1e-9) {
+                    return Err(SceneError::value(
+                        &key("centre"),
+                        format!("{c:?}"),
+                        format!(
+                            "the disk (radius {} m, {off:.4} m off the axis) reaches past the plate's edge ({plate} m)",
+                            z.outer_radius
+                        ),
+                    ));
+                }
+                Ok(())
+            }
+            (None, Some(p)) => {
+                if p.len() < 3 {
+                    return Err(SceneError::value(
+                        &key("polygon"),
+                        format!("{} vertices", p.len()),
+                        "expected at least 3 vertices",
+                    ));
+                }
+                if let Some(v) = p
+                    .iter()
+                    .find(|v| !(v.iter().all(|x| x.is_finite()) && v[0].hypot(v[1]) <= plate))
+                {
+                    return Err(SceneError::value(
+                        &key("polygon"),
+                        format!("{v:?}"),
+                        format!("expected every vertex on the plate (radius {plate} m)"),
+                    ));
+                }
+                if z.patch_area() <= 0.0 {
+                    return Err(SceneError::value(
+                        &key("polygon"),
+                        format!("{p:?}"),
+                        "expected a polygon of positive area",
+                    ));
+                }
+                Ok(())
+            }
+            (None, None) => Ok(()),
+        }
     }
 
     pub(super) fn validate_spray(&self) -> Result<(), SceneError> {

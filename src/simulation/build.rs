@@ -96,22 +96,28 @@ pub(crate) fn spray_state(
     app: &Apparatus,
     n: usize,
 ) -> Result<Option<Spray>, SceneError> {
-    if !scene.spray.enabled {
+    let deposit: Vec<_> = app.spray_zones.iter().filter(|z| z.deposit).collect();
+    if !scene.spray.enabled || deposit.is_empty() {
         return Ok(None);
     }
     let e = |e| SceneError::physics("spray", e);
     let membership = scene.spray.membership.membership();
     let tracker = ResidenceTracker::new(n, membership, 1).map_err(e)?;
-    let levels = LevelDeposition::new(
-        app.spray_zone.clone(),
-        Levels::Count(scene.spray.levels),
-        Refusal::PassOn,
-    )
-    .map_err(e)?;
+    let levels = deposit
+        .iter()
+        .map(|z| {
+            LevelDeposition::new(z.zone.clone(), Levels::Count(z.levels), Refusal::PassOn)
+                .map_err(e)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(Some(Spray {
-        zone: app.spray_zone.clone(),
+        zones: deposit.iter().map(|z| z.zone.clone()).collect(),
         tracker,
         levels,
+        rates: deposit
+            .iter()
+            .map(|z| app.nozzles[z.nozzle].suspension_rate)
+            .collect(),
         deposited: vec![0.0; n],
         totals: LiquidTotals::default(),
         in_zone: 0,
@@ -119,20 +125,41 @@ pub(crate) fn spray_state(
     }))
 }
 
-/// The draft tube's bore as a zone (a cylinder from its lower rim up), to
+/// The probe zones, each with its tracker.
+pub(crate) fn probes(scene: &Scene, app: &Apparatus, n: usize) -> Result<Vec<Probe>, SceneError> {
+    let membership = scene.spray.membership.membership();
+    app.spray_zones
+        .iter()
+        .filter(|z| !z.deposit)
+        .map(|z| {
+            Ok(Probe {
+                name: z.name.clone(),
+                zone: z.zone.clone(),
+                tracker: ResidenceTracker::new(n, membership, 1)
+                    .map_err(|e| SceneError::physics("probe zone", e))?,
+                start: scene.scene.startup,
+            })
+        })
+        .collect()
+}
+
+/// A draft tube's bore as a zone (a cylinder from its lower rim up), to
 /// count entries into the tube and the cycle times between them.
-pub fn tube_zone(app: &Apparatus) -> Option<SprayZone> {
-    app.tube.map(|t| {
-        SprayZone::new(
-            Vector3::new(0.0, 0.0, t.bottom),
-            Vector3::z(),
-            Shape::Cylinder {
-                radius: t.inner,
-                length: t.top - t.bottom,
-            },
-        )
-        .expect("a validated tube makes a valid zone")
-    })
+pub fn tube_zone(t: &apparatus::Tube) -> SprayZone {
+    SprayZone::new(
+        Vector3::new(t.centre.0, t.centre.1, t.bottom),
+        Vector3::z(),
+        Shape::Cylinder {
+            radius: t.inner,
+            length: t.top - t.bottom,
+        },
+    )
+    .expect("a validated tube makes a valid zone")
+}
+
+/// Every draft tube's bore as a zone.
+pub fn tube_zones(app: &Apparatus) -> Vec<SprayZone> {
+    app.tubes.iter().map(tube_zone).collect()
 }
 
 impl Simulation {
@@ -155,9 +182,12 @@ impl Simulation {
     pub fn from_dem(scene: Scene, apparatus: Apparatus, dem: Dem) -> Result<Self, SceneError> {
         let n = dem.particles.len();
         let spray = spray_state(&scene, &apparatus, n)?;
-        let tube_tracker = tube_zone(&apparatus)
+        let probes = probes(&scene, &apparatus, n)?;
+        let tube_trackers = apparatus
+            .tubes
+            .iter()
             .map(|_| ResidenceTracker::new(n, Membership::Centre, 1))
-            .transpose()
+            .collect::<Result<Vec<_>, _>>()
             .map_err(|e| SceneError::physics("draft tube tracker", e))?;
         let p = &dem.particles;
         let (mut d, mut m) = (vec![0.0; n], vec![0.0; n]);
@@ -181,7 +211,8 @@ impl Simulation {
             apparatus,
             engine: Engine::Dem(dem),
             spray,
-            tube_tracker,
+            tube_trackers,
+            probes,
             heat,
             timers: StageTimes::default(),
             time: 0.0,

@@ -25,7 +25,7 @@ mod build;
 mod stages;
 
 pub use build::contact_model;
-pub use build::{dem_config, pour, tube_zone};
+pub use build::{dem_config, pour, tube_zone, tube_zones};
 
 use crate::apparatus::Apparatus;
 use crate::error::SceneError;
@@ -106,15 +106,18 @@ impl LiquidTotals {
     }
 }
 
-/// The spray zone's state, per particle id.
+/// The spray's state, per particle id: the deposit zones (one per
+/// spraying nozzle), the residence in their union, the level model of each.
 #[derive(Debug, Clone)]
 pub struct Spray {
-    /// The zone.
-    pub zone: SprayZone,
-    /// Residence in the zone, indexed by particle id.
+    /// The deposit zones.
+    pub zones: Vec<SprayZone>,
+    /// Residence in the union of the zones, indexed by particle id.
     pub tracker: ResidenceTracker,
-    /// The level model.
-    pub levels: LevelDeposition,
+    /// The level model of each zone.
+    pub levels: Vec<LevelDeposition>,
+    /// Each zone's suspension rate (kg/s): its nozzle's.
+    pub rates: Vec<f64>,
     /// Suspension deposited on each particle (kg), by id.
     pub deposited: Vec<f64>,
     /// Liquid totals.
@@ -123,6 +126,20 @@ pub struct Spray {
     pub in_zone: usize,
     /// Particles that refuse liquid (covered films), by id.
     pub(crate) refuses: Vec<bool>,
+}
+
+/// A probe zone: residence, passes and cycle times only.
+#[derive(Debug, Clone)]
+pub struct Probe {
+    /// Its name.
+    pub name: String,
+    /// The zone.
+    pub zone: SprayZone,
+    /// Residence in it, by particle id.
+    pub tracker: ResidenceTracker,
+    /// Coupled time its statistics start at (s): the scene's start-up, or
+    /// the restart that added it.
+    pub start: f64,
 }
 
 /// The gas balance of the last gas step (m3/s).
@@ -213,8 +230,10 @@ pub struct Simulation {
     pub engine: Engine,
     /// The spray zone, if the scene sprays.
     pub spray: Option<Spray>,
-    /// Entries into the draft tube (Wurster), by particle id.
-    pub tube_tracker: Option<ResidenceTracker>,
+    /// Entries into each draft tube, by particle id.
+    pub tube_trackers: Vec<ResidenceTracker>,
+    /// The probe zones.
+    pub probes: Vec<Probe>,
     /// Films, particle temperature and moisture, if the scene has heat.
     pub heat: Option<Heat>,
     /// Wall time per stage.

@@ -38,7 +38,8 @@ impl Simulation {
         let interval = self.scene.interval();
         let every = self.scene.spray.sample_every as u64;
         let coupled = self.coupled();
-        let tracking = self.spray.is_some() || self.tube_tracker.is_some();
+        let tracking =
+            self.spray.is_some() || !self.tube_trackers.is_empty() || !self.probes.is_empty();
         if coupled {
             self.ramp_inlet()?;
             let t = Instant::now();
@@ -208,11 +209,11 @@ impl Simulation {
         Ok(())
     }
 
-    /// The spray zone's and the draft tube's residence trackers, side by
-    /// side on the pool (each is a serial pass over the particles, and
-    /// neither reads the other).
+    /// The spray zones', the probes' and the draft tubes' residence
+    /// trackers, side by side on the pool (each is a serial pass over the
+    /// particles, and none reads another).
     pub(super) fn sample_zones(&mut self) -> Result<(), SceneError> {
-        if self.spray.is_none() && self.tube_tracker.is_none() {
+        if self.spray.is_none() && self.tube_trackers.is_empty() && self.probes.is_empty() {
             return Ok(());
         }
         self.gather_by_id()?;
@@ -220,40 +221,51 @@ impl Simulation {
         let t = self.time;
         let e = |e| SceneError::physics("spray zone", e);
         let (x, r) = (&self.pos_by_id, &self.radius_by_id);
-        let tube = tube_zone(&self.apparatus);
-        let (spray, tube) = rayon::join(
+        let tubes = &self.apparatus.tubes;
+        let (spray, others) = rayon::join(
             || {
                 self.spray.as_mut().map_or(Ok(()), |s| {
-                    s.tracker.record(&s.zone, t, dt, x, r)?;
+                    s.tracker.record_any(&s.zones, t, dt, x, r)?;
                     s.in_zone = s.tracker.inside().iter().filter(|&&b| b).count();
                     Ok(())
                 })
             },
-            || match (self.tube_tracker.as_mut(), tube) {
-                (Some(tr), Some(zone)) => tr.record(&zone, t, dt, x, r),
-                _ => Ok(()),
+            || {
+                let tube_runs = self
+                    .tube_trackers
+                    .par_iter_mut()
+                    .zip(tubes.par_iter())
+                    .map(|(tr, tube)| tr.record(&tube_zone(tube), t, dt, x, r));
+                let probe_runs = self
+                    .probes
+                    .par_iter_mut()
+                    .map(|p| p.tracker.record(&p.zone, t, dt, x, r));
+                tube_runs
+                    .chain(probe_runs)
+                    .collect::<Result<Vec<()>, _>>()
+                    .map(|_| ())
             },
         );
         spray.map_err(e)?;
-        tube.map_err(e)
+        others.map_err(e)
     }
 
     pub(super) fn deposit(&mut self) -> Result<(), SceneError> {
         let dt = self.scene.spray.sample_every as f64 * self.scene.scene.dem_dt;
-        let rate = self.scene.spray.suspension_rate;
         if let Some(s) = &mut self.spray {
-            let summary = s
-                .levels
-                .deposit(
-                    &self.pos_by_id,
-                    &self.radius_by_id,
-                    &s.refuses,
-                    rate,
-                    dt,
-                    &mut s.deposited,
-                )
-                .map_err(|e| SceneError::physics("deposition", e))?;
-            s.totals.add(&summary);
+            for (levels, &rate) in s.levels.iter_mut().zip(&s.rates) {
+                let summary = levels
+                    .deposit(
+                        &self.pos_by_id,
+                        &self.radius_by_id,
+                        &s.refuses,
+                        rate,
+                        dt,
+                        &mut s.deposited,
+                    )
+                    .map_err(|e| SceneError::physics("deposition", e))?;
+                s.totals.add(&summary);
+            }
         }
         Ok(())
     }
@@ -304,7 +316,7 @@ impl Simulation {
     }
 
     pub(super) fn gas_step(&mut self) -> Result<(), SceneError> {
-        let nozzle = self.apparatus.nozzle.flow;
+        let nozzle = self.apparatus.nozzle_flow();
         let Engine::Coupled(c) = &mut self.engine else {
             unreachable!("a coupled stage runs only when coupled")
         };

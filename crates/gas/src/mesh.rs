@@ -225,9 +225,12 @@ impl Mesh {
                     continue;
                 }
                 let (pa, pb) = (self.centre(self.coords(lo)), self.centre(x));
+                // Walls all solid or all free along the segment answer once.
+                let uniform =
+                    walls.uniform_solid(&(0.5 * (pa + pb)), 0.5 * (pb - pa).norm() * (1.0 + 1e-9));
                 let crosses = (0..samples).any(|k| {
                     let t = (k as f64 + 0.5) / samples as f64;
-                    walls.solid_at(&(pa + (pb - pa) * t))
+                    walls.solid_at_given(&(pa + (pb - pa) * t), &uniform)
                 });
                 if crosses && (x[a] as usize) < n[a] {
                     self.closed[a][c] = true;

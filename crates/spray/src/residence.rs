@@ -48,6 +48,9 @@ pub struct ResidenceTracker {
     last_entry: Vec<f64>,
     pass_durations: Vec<f64>,
     cycle_times: Vec<f64>,
+    /// The zones' bounding boxes of the last call (kept: no allocation
+    /// per call).
+    boxes: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 impl ResidenceTracker {
@@ -71,6 +74,7 @@ impl ResidenceTracker {
             last_entry: vec![f64::NAN; n],
             pass_durations: Vec::new(),
             cycle_times: Vec::new(),
+            boxes: Vec::new(),
         })
     }
 
@@ -140,6 +144,20 @@ impl ResidenceTracker {
         positions: &[Vector3<f64>],
         radii: &[f64],
     ) -> Result<(), SprayError> {
+        self.record_any(std::slice::from_ref(zone), t, dt, positions, radii)
+    }
+
+    /// [`ResidenceTracker::record`] for the union of several zones (the
+    /// spray zones of several nozzles): a particle is inside when it is
+    /// inside any of them. One zone gives `record`'s result.
+    pub fn record_any(
+        &mut self,
+        zones: &[SprayZone],
+        t: f64,
+        dt: f64,
+        positions: &[Vector3<f64>],
+        radii: &[f64],
+    ) -> Result<(), SprayError> {
         let dt = positive("dt", dt)?;
         let n = self.total.len();
         if positions.len() != n {
@@ -165,11 +183,15 @@ impl ResidenceTracker {
             Membership::Centre => 0.0,
             Membership::Overlap => radii.iter().cloned().fold(0.0, f64::max),
         };
-        let (lo, hi) = zone.bounding_box(margin);
+        self.boxes.clear();
+        self.boxes
+            .extend(zones.iter().map(|z| z.bounding_box(margin)));
         for i in 0..n {
             let p = &positions[i];
-            let in_box = (0..3).all(|k| p[k] >= lo[k] && p[k] <= hi[k]);
-            let now = in_box && zone.contains(p, radii[i], self.membership);
+            let now = zones.iter().zip(&self.boxes).any(|(zone, (lo, hi))| {
+                (0..3).all(|k| p[k] >= lo[k] && p[k] <= hi[k])
+                    && zone.contains(p, radii[i], self.membership)
+            });
             if now {
                 self.total[i] += weight;
                 if !self.inside[i] {

@@ -49,6 +49,6 @@ pub mod tessellate;
 pub mod wall;
 
 pub use error::WallError;
-pub use mesh::MeshWall;
+pub use mesh::{MeshSolid, MeshWall};
 pub use primitives::{End, Frame, Primitive, Rim, Side, Touch};
 pub use wall::{GasRole, Geometry, Wall, WallContact, WallSet};

@@ -6,7 +6,8 @@
 use nalgebra::Vector3;
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector as PVec;
-use parry3d_f64::shape::TriMesh;
+use parry3d_f64::query::PointQueryWithLocation;
+use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 
 use crate::error::WallError;
 use crate::primitives::Touch;
@@ -109,6 +110,26 @@ impl TriangleGrid {
     }
 }
 
+/// Which side of a mesh is solid (for the gas: the cells it blocks).
+///
+/// A triangle's normal (right-handed winding `a -> b -> c`) points away
+/// from the solid, into the space the particles and the gas fill: out of a
+/// closed insert, into a vessel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MeshSolid {
+    /// No volume: the mesh is a surface only (the gas does not see it).
+    #[default]
+    None,
+    /// The points behind the surface, against its normals: inside a closed
+    /// insert whose normals point out (a draft tube's wall, a rotor).
+    Behind,
+    /// The points in front of it: a vessel's surface whose normals point
+    /// into it is solid on its outside when this is chosen, so that the
+    /// gas fills the side the normals point away from. Rarely wanted; a
+    /// vessel usually is [`MeshSolid::Behind`] with its normals pointing in.
+    InFront,
+}
+
 /// A triangle-mesh wall.
 #[derive(Clone)]
 pub struct MeshWall {
@@ -116,6 +137,9 @@ pub struct MeshWall {
     mesh: TriMesh,
     tris: Vec<[Vector3<f64>; 3]>,
     grid: TriangleGrid,
+    closed: bool,
+    inconsistent_edge: Option<(u32, u32)>,
+    solid: MeshSolid,
 }
 
 impl std::fmt::Debug for MeshWall {
@@ -198,25 +222,46 @@ impl MeshWall {
                 )));
             }
         }
-        if watertight {
+        let (open_edge, same_way) = {
             let mut edges: std::collections::HashMap<(u32, u32), u32> =
+                std::collections::HashMap::new();
+            let mut directed: std::collections::HashMap<(u32, u32), u32> =
                 std::collections::HashMap::new();
             for t in &soup.triangles {
                 for k in 0..3 {
                     let (a, b) = (t[k], t[(k + 1) % 3]);
                     *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                    *directed.entry((a, b)).or_insert(0) += 1;
                 }
             }
-            if let Some((e, n)) = edges.iter().find(|(_, n)| **n != 2) {
-                return Err(mesh_err(format!(
-                    "not watertight: edge {}-{} is shared by {n} triangles",
-                    e.0, e.1
-                )));
-            }
+            // Two triangles that run along an edge the same way have
+            // opposite windings: their normals do not agree on a side.
+            let same_way = directed
+                .iter()
+                .filter(|(_, n)| **n > 1)
+                .map(|(e, _)| *e)
+                .min();
+            // The lowest such edge, so that the message does not depend on
+            // the hash order.
+            let open_edge = edges
+                .iter()
+                .filter(|(_, n)| **n != 2)
+                .map(|(e, n)| (*e, *n))
+                .min();
+            (open_edge, same_way)
+        };
+        if let (true, Some((e, n))) = (watertight, open_edge) {
+            return Err(mesh_err(format!(
+                "not watertight: edge {}-{} is shared by {n} triangles",
+                e.0, e.1
+            )));
         }
         let verts: Vec<PVec> = soup.vertices.iter().map(to_p).collect();
-        let mesh =
-            TriMesh::new(verts, soup.triangles.clone()).map_err(|e| mesh_err(format!("{e:?}")))?;
+        // Oriented: parry keeps the angle-weighted pseudo-normals of the
+        // edges and vertices, which decide the side of a point exactly
+        // (Baerentzen and Aanaes 2005) for `is_behind`.
+        let mesh = TriMesh::with_flags(verts, soup.triangles.clone(), TriMeshFlags::ORIENTED)
+            .map_err(|e| mesh_err(format!("{e:?}")))?;
         let tris: Vec<[Vector3<f64>; 3]> = soup
             .triangles
             .iter()
@@ -228,7 +273,84 @@ impl MeshWall {
             mesh,
             tris,
             grid,
+            closed: open_edge.is_none(),
+            inconsistent_edge: same_way,
+            solid: MeshSolid::None,
         })
+    }
+
+    /// With a solid side for the gas.
+    pub fn with_solid(mut self, solid: MeshSolid) -> Self {
+        self.solid = solid;
+        self
+    }
+
+    /// Its solid side.
+    pub fn solid(&self) -> MeshSolid {
+        self.solid
+    }
+
+    /// The mesh's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Whether every edge is shared by exactly two triangles.
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
+    /// An edge that two triangles run along in the same direction (their
+    /// windings, hence their normals, disagree about the side), the lowest
+    /// such; `None` when the triangles are consistently oriented.
+    pub fn inconsistent_edge(&self) -> Option<(u32, u32)> {
+        self.inconsistent_edge
+    }
+
+    /// The signed volume the triangles enclose, `sum a . (b x c) / 6`
+    /// (m3): positive for a closed mesh whose normals point out, negative
+    /// when they point in (for an open mesh, the volume of the cone from
+    /// the origin: it depends on the origin).
+    pub fn signed_volume(&self) -> f64 {
+        self.tris
+            .iter()
+            .map(|[a, b, c]| a.dot(&b.cross(c)))
+            .sum::<f64>()
+            / 6.0
+    }
+
+    /// Whether `p` lies behind the surface: against the pseudo-normal at
+    /// its closest point (the face normal on a face, the sum of the two
+    /// faces' normals on an edge, the angle-weighted sum at a vertex). For
+    /// a closed mesh with outward normals, whether it is inside; for an
+    /// open one, the side of its nearest surface point.
+    pub fn is_behind(&self, p: &Vector3<f64>) -> bool {
+        self.mesh
+            .project_local_point_and_get_location(to_p(p), false)
+            .0
+            .is_inside
+    }
+
+    /// Whether every point within `r` of `c` is on one side of the
+    /// surface, and which: `Some(solid)` when no triangle comes within `r`
+    /// (the ball does not cross the surface, so each of its points has the
+    /// side of its centre), `None` when one does. Rasterising a cell of
+    /// the gas mesh this way asks the surface once, not once per sample.
+    pub fn uniform_solid(&self, c: &Vector3<f64>, r: f64) -> Option<bool> {
+        let mut near = Vec::new();
+        match self.candidates(c, r, &mut near) {
+            None => Some(self.solid_at(c)),
+            Some(_) => None,
+        }
+    }
+
+    /// Whether `p` is in the solid (see [`MeshSolid`]).
+    pub fn solid_at(&self, p: &Vector3<f64>) -> bool {
+        match self.solid {
+            MeshSolid::None => false,
+            MeshSolid::Behind => self.is_behind(p),
+            MeshSolid::InFront => !self.is_behind(p),
+        }
     }
 
     /// Number of triangles.

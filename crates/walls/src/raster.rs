@@ -29,12 +29,17 @@ pub fn cell_fractions(
 ) -> CellFractions {
     let n = n.max(1);
     let h = (hi - lo) / n as f64;
+    // The walls that are all solid or all free over the cell answer once
+    // (a mesh far from the cell), the others at each sample: the same
+    // fractions.
+    let centre = 0.5 * (lo + hi);
+    let uniform = walls.uniform_solid(&centre, 0.5 * (hi - lo).norm() * (1.0 + 1e-9));
     let at = |i: usize, k: usize| lo[k] + (i as f64 + 0.5) * h[k];
     let mut solid = 0usize;
     for i in 0..n {
         for j in 0..n {
             for k in 0..n {
-                if walls.solid_at(&Vector3::new(at(i, 0), at(j, 1), at(k, 2))) {
+                if walls.solid_at_given(&Vector3::new(at(i, 0), at(j, 1), at(k, 2)), &uniform) {
                     solid += 1;
                 }
             }
@@ -52,7 +57,7 @@ pub fn cell_fractions(
                     p[axis] = c;
                     p[u] = at(i, u);
                     p[v] = at(j, v);
-                    if walls.solid_at(&p) {
+                    if walls.solid_at_given(&p, &uniform) {
                         continue;
                     }
                     // A porous plate through this face point scales it.

@@ -4,7 +4,7 @@
 
 use std::collections::HashMap;
 
-use nalgebra::Vector3;
+use nalgebra::{Rotation3, Vector3};
 
 use crate::error::WallError;
 
@@ -15,6 +15,43 @@ pub struct TriangleSoup {
     pub vertices: Vec<Vector3<f64>>,
     /// Triangles as vertex indices.
     pub triangles: Vec<[u32; 3]>,
+}
+
+impl TriangleSoup {
+    /// Scale about the origin, then rotate, then translate every vertex:
+    /// `x' = R (s x) + t` (a negative scale mirrors the mesh and turns
+    /// its windings over; it is refused by the callers that care).
+    pub fn transform(&mut self, scale: f64, rotation: &Rotation3<f64>, translation: &Vector3<f64>) {
+        for v in &mut self.vertices {
+            *v = rotation * (*v * scale) + translation;
+        }
+    }
+
+    /// Reverse every triangle's winding (its normal turns over).
+    pub fn flip(&mut self) {
+        for t in &mut self.triangles {
+            t.swap(1, 2);
+        }
+    }
+
+    /// Append another soup (its vertices are not merged with these).
+    pub fn append(&mut self, other: &TriangleSoup) {
+        let base = self.vertices.len() as u32;
+        self.vertices.extend_from_slice(&other.vertices);
+        self.triangles
+            .extend(other.triangles.iter().map(|t| t.map(|i| i + base)));
+    }
+
+    /// Bounds of the vertices (min, max); infinite when empty.
+    pub fn bounds(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let mut lo = Vector3::repeat(f64::INFINITY);
+        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+        for v in &self.vertices {
+            lo = lo.inf(v);
+            hi = hi.sup(v);
+        }
+        (lo, hi)
+    }
 }
 
 fn err(file: &str, location: String, message: impl Into<String>) -> WallError {

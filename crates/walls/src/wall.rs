@@ -205,7 +205,8 @@ impl Wall {
 
     /// Whether world point `p` is inside the wall's solid (for the gas):
     /// behind a plane or a one-sided shell (within its length), inside a
-    /// tube's wall. Thin disks, annuli and meshes have no volume.
+    /// tube's wall, on a mesh's solid side ([`crate::MeshSolid`]). Thin
+    /// disks and annuli have no volume.
     pub fn solid_at(&self, p: &Vector3<f64>) -> bool {
         let local = self.rotation.inverse() * (p - self.translation);
         match &self.geometry {
@@ -216,7 +217,27 @@ impl Wall {
                     .is_some_and(|t| t.distance < 0.0 && t.feature == 0),
                 _ => g.touch(&local).is_some_and(|t| t.distance < 0.0),
             },
-            Geometry::Mesh(_) => false,
+            Geometry::Mesh(m) => m.solid_at(&local),
+        }
+    }
+}
+
+impl Wall {
+    /// Whether the ball of radius `r` about world point `c` is all solid
+    /// (`Some(true)`) or all free (`Some(false)`) for the gas as far as this
+    /// wall goes, or `None` where that needs the points themselves: a mesh
+    /// no triangle of which comes within `r`, a wall the gas does not see;
+    /// a primitive always answers `None` (its own test is cheap).
+    pub fn uniform_solid(&self, c: &Vector3<f64>, r: f64) -> Option<bool> {
+        if self.gas != GasRole::Solid {
+            return Some(false);
+        }
+        match &self.geometry {
+            Geometry::Mesh(m) => {
+                let local = self.rotation.inverse() * (c - self.translation);
+                m.uniform_solid(&local, r)
+            }
+            Geometry::Primitive(_) => None,
         }
     }
 }
@@ -284,5 +305,21 @@ impl WallSet {
         self.walls
             .iter()
             .any(|w| w.gas == GasRole::Solid && w.solid_at(p))
+    }
+
+    /// Each wall's [`Wall::uniform_solid`] over the ball of radius `r`
+    /// about `c`, for [`WallSet::solid_at_given`].
+    pub fn uniform_solid(&self, c: &Vector3<f64>, r: f64) -> Vec<Option<bool>> {
+        self.walls.iter().map(|w| w.uniform_solid(c, r)).collect()
+    }
+
+    /// [`WallSet::solid_at`] for a point in a ball whose walls' answers
+    /// `uniform` holds (from [`WallSet::uniform_solid`]): the same result,
+    /// asking only the walls that did not answer for the whole ball.
+    pub fn solid_at_given(&self, p: &Vector3<f64>, uniform: &[Option<bool>]) -> bool {
+        self.walls.iter().zip(uniform).any(|(w, u)| match u {
+            Some(s) => *s,
+            None => w.gas == GasRole::Solid && w.solid_at(p),
+        })
     }
 }
