@@ -392,6 +392,24 @@ fn wall(s: f64) -> String {
     format!("{s:.0} s ({:.2} h)", s / 3600.0)
 }
 
+/// The walls in the probe: the STL triangles, the per-particle candidate
+/// lists (4 bytes an entry), and the wall kernel's share of the rounds.
+fn walls_line(sim: &Simulation, shares: &[f64], of: &str, o: &mut String) {
+    let st = sim.dem().stats();
+    let (s0, s1) = span(shares);
+    let _ = writeln!(
+        o,
+        "walls: {} walls, {} STL triangles; candidate lists {:.2} MB ({} particle-wall, {} particle-triangle entries); the wall kernel {:.1} to {:.1} % {of}",
+        sim.apparatus.walls.walls().len(),
+        sim.apparatus.triangles,
+        4.0 * (st.wall_candidates + st.triangle_candidates + st.wall_particles) as f64 / 1e6,
+        st.wall_candidates,
+        st.triangle_candidates,
+        100.0 * s0,
+        100.0 * s1
+    );
+}
+
 /// The lowest and highest of `v`.
 fn span(v: &[f64]) -> (f64, f64) {
     v.iter()
@@ -419,13 +437,16 @@ fn probe_poured(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
             .map_err(|e| SceneError::physics("dem", e))?;
         sim.start_gas()?;
     }
+    let mut shares = Vec::new();
     for _ in 0..PROBE_ROUNDS {
+        let w0 = sim.dem().timing().walls;
         let t = Instant::now();
         sim.engine
             .dem_mut()
             .run(k)
             .map_err(|e| SceneError::physics("dem", e))?;
         let dem_per_step = t.elapsed().as_secs_f64() / k as f64;
+        shares.push((sim.dem().timing().walls - w0) / (dem_per_step * k as f64));
         let gas_per_step = if scene.gas.enabled {
             let t = Instant::now();
             for _ in 0..g {
@@ -441,6 +462,7 @@ fn probe_poured(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
     }
     let (r0, r1) = span(&dem_rates);
     let (e0, e1) = span(&estimates);
+    walls_line(&sim, &shares, "of the DEM steps", o);
     let _ = writeln!(
         o,
         "probe of the poured, loose batch ({PROBE_ROUNDS} rounds): {r0:.3e} to {r1:.3e} particle-steps/s in the DEM; a settled or fluidized bed steps at another rate (`granflow check SCENE --restart CHECKPOINT` probes a run's own state)"
@@ -480,9 +502,10 @@ fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), Sc
     sim.step()?;
     let g =
         (2e7 / (scene.particles.count as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
-    let (mut per, mut rates) = (Vec::new(), Vec::new());
+    let (mut per, mut rates, mut shares) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..PROBE_ROUNDS {
         let s0 = sim.particle_steps();
+        let w0 = sim.dem().timing().walls;
         let t = Instant::now();
         for _ in 0..g {
             sim.step()?;
@@ -490,7 +513,9 @@ fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), Sc
         let w = t.elapsed().as_secs_f64();
         per.push(w / g as f64);
         rates.push((sim.particle_steps() - s0) / w);
+        shares.push((sim.dem().timing().walls - w0) / w);
     }
+    walls_line(&sim, &shares, "of the coupled steps", o);
     let (p0, p1) = span(&per);
     let (r0, r1) = span(&rates);
     let _ = writeln!(

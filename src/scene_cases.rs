@@ -20,8 +20,12 @@
 //!   at their statistics start and run through a window: the Wurster's
 //!   residence per pass and per wetted particle narrower than the
 //!   top-spray's.
+//! - `stl-apparatus-matches-analytic` ([`stl`]): the quick Wurster as STL
+//!   meshes and as analytic walls, one apparatus: blocked cells, leaks and
+//!   a coupled window from one state.
 
 pub mod contrast;
+pub mod stl;
 
 use std::time::Instant;
 
@@ -70,6 +74,12 @@ pub fn cases() -> Vec<Case> {
             name: "spray-apparatus-contrast",
             description: "quick Wurster and top-spray from their statistics start: 0.1 s of statistics: the Wurster's pass-time CV at most 0.8 of the top-spray's, its wetted-residence CV below it (the paper's Figs. 5-6)",
             run: contrast::run,
+            sweep: None,
+        },
+        Case {
+            name: "stl-apparatus-matches-analytic",
+            description: "quick Wurster as STL meshes against its analytic walls: blocked gas cells within a layer, no leak at 11 m/s, and from one circulating state the same tube flux, bed height and median pass within the window scatter",
+            run: stl::run,
             sweep: None,
         },
     ]

@@ -333,3 +333,56 @@ impl Simulation {
         Ok(())
     }
 }
+
+impl Simulation {
+    /// This state in another apparatus: the particles (positions,
+    /// velocities, spins, contact histories between them), the clock and,
+    /// once coupled, the gas fields, in the simulation of `scene`, a scene
+    /// of the same batch and gas mesh (the STL form of an analytic scene,
+    /// say). The wall-contact histories are cleared (the walls differ), the
+    /// spray and tube statistics start empty. Compares two forms of an
+    /// apparatus from one state.
+    pub fn transplant(&self, scene: Scene) -> Result<Simulation, SceneError> {
+        let app = Apparatus::build(&scene)?;
+        if app.mesh.n() != self.apparatus.mesh.n() {
+            return Err(SceneError::physics(
+                "transplant",
+                format!(
+                    "gas meshes of {:?} and {:?} cells: expected one mesh",
+                    app.mesh.n(),
+                    self.apparatus.mesh.n()
+                ),
+            ));
+        }
+        let mut state = self.dem().state();
+        state.wall_histories.iter_mut().for_each(|h| h.clear());
+        let dem = Dem::from_state(
+            state,
+            app.walls.clone(),
+            contact_model(&scene)?,
+            dem_config(&scene, &app)?,
+        )
+        .map_err(|e| SceneError::physics("dem (transplant)", e))?;
+        let mut sim = Simulation::from_dem(scene, app, dem)?;
+        sim.time = self.time;
+        sim.settle_time = self.settle_time;
+        sim.dem_steps = self.dem_steps;
+        sim.intervals = self.intervals;
+        if let Engine::Coupled(c) = &self.engine {
+            let gas = sim.build_gas()?;
+            let cfg = sim.coupling_config();
+            let stand_in = Engine::Dem(sim.placeholder_dem()?);
+            let Engine::Dem(dem) = std::mem::replace(&mut sim.engine, stand_in) else {
+                unreachable!("from_dem builds a DEM engine")
+            };
+            let mut nc = Coupling::new(dem, gas, cfg)
+                .map_err(|e| SceneError::physics("coupling (transplant)", e))?;
+            nc.gas
+                .restore(c.gas.state())
+                .map_err(|e| SceneError::physics("gas (transplant)", e))?;
+            nc.set_intervals(c.intervals());
+            sim.engine = Engine::Coupled(Box::new(nc));
+        }
+        Ok(sim)
+    }
+}

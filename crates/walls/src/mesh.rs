@@ -222,32 +222,47 @@ impl MeshWall {
                 )));
             }
         }
+        // Edges as sorted keys (faster than hashing for 1e6 triangles): a
+        // directed edge a -> b is `a << 32 | b`.
         let (open_edge, same_way) = {
-            let mut edges: std::collections::HashMap<(u32, u32), u32> =
-                std::collections::HashMap::new();
-            let mut directed: std::collections::HashMap<(u32, u32), u32> =
-                std::collections::HashMap::new();
+            let mut directed: Vec<u64> = Vec::with_capacity(3 * soup.triangles.len());
             for t in &soup.triangles {
                 for k in 0..3 {
-                    let (a, b) = (t[k], t[(k + 1) % 3]);
-                    *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
-                    *directed.entry((a, b)).or_insert(0) += 1;
+                    let (a, b) = (t[k] as u64, t[(k + 1) % 3] as u64);
+                    directed.push(a << 32 | b);
                 }
             }
+            directed.sort_unstable();
             // Two triangles that run along an edge the same way have
-            // opposite windings: their normals do not agree on a side.
+            // opposite windings: their normals do not agree on a side. The
+            // lowest such edge, so that the message does not depend on the
+            // input's order.
+            let split = |k: u64| ((k >> 32) as u32, k as u32);
             let same_way = directed
+                .windows(2)
+                .find(|w| w[0] == w[1])
+                .map(|w| split(w[0]));
+            let mut undirected: Vec<u64> = directed
                 .iter()
-                .filter(|(_, n)| **n > 1)
-                .map(|(e, _)| *e)
-                .min();
-            // The lowest such edge, so that the message does not depend on
-            // the hash order.
-            let open_edge = edges
-                .iter()
-                .filter(|(_, n)| **n != 2)
-                .map(|(e, n)| (*e, *n))
-                .min();
+                .map(|&k| {
+                    let (a, b) = split(k);
+                    (a.min(b) as u64) << 32 | a.max(b) as u64
+                })
+                .collect();
+            undirected.sort_unstable();
+            let mut open_edge = None;
+            let mut i = 0;
+            while i < undirected.len() {
+                let mut j = i + 1;
+                while j < undirected.len() && undirected[j] == undirected[i] {
+                    j += 1;
+                }
+                if j - i != 2 {
+                    open_edge = Some((split(undirected[i]), (j - i) as u32));
+                    break;
+                }
+                i = j;
+            }
             (open_edge, same_way)
         };
         if let (true, Some((e, n))) = (watertight, open_edge) {
