@@ -585,3 +585,71 @@ fn restarts_without_a_scene_and_refusals_leave_nothing() {
     assert!(t.contains("from the checkpoint's time"), "{t}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The scenes of named parts in their pipeline forms (as
+/// `quick_scenes_run_end_to_end`, a quarter of their particles): the
+/// Wurster from STL files (their paths made absolute, the copy lying
+/// elsewhere), three tubes with three nozzles, and a side-spray lance with
+/// a probe. Each runs, balances its liquid and its gas, and reports its
+/// tubes and zones by name.
+#[test]
+fn part_scenes_run_end_to_end() {
+    let scenes = std::fs::canonicalize("scenes").expect("scenes");
+    for (scene, count, tubes, zones) in [
+        ("wurster_stl_quick.toml", 6000, 1, 0),
+        ("multi_tube.toml", 18000, 3, 0),
+        ("tangential.toml", 6000, 0, 2),
+    ] {
+        let path = scenes.join(scene);
+        let text_in = std::fs::read_to_string(&path).expect(scene);
+        let from = format!("count = {count}");
+        assert!(text_in.contains(&from), "{scene}");
+        let quarter = format!("count = {}", count / 4);
+        let absolute = format!("stl = \"{}/", scenes.display());
+        let copy = temp(&format!("parts-{scene}"));
+        std::fs::write(
+            &copy,
+            text_in
+                .replace(&from, &quarter)
+                .replace("stl = \"", &absolute),
+        )
+        .expect("copy");
+        let dir = temp(&format!("parts-{scene}-out"));
+        let o = granflow(&[
+            "run",
+            copy.to_str().unwrap(),
+            "--quick",
+            "--out",
+            dir.to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert!(o.status.success(), "{scene}: {}", text(&o));
+        let s = summary(&dir);
+        assert_eq!(s["particles"], count / 4, "{scene}");
+        // The same bounds as the quick scenes': the liquid to round-off of
+        // the sprayed mass, the gas balance to the pressure solve's.
+        assert!(
+            s["liquid_imbalance_kg"].as_f64().unwrap().abs()
+                <= 1e-12 * s["liquid_sprayed_kg"].as_f64().unwrap(),
+            "{scene}: {s}"
+        );
+        assert!(s["liquid_sprayed_kg"].as_f64().unwrap() > 0.0, "{scene}");
+        assert!(
+            s["max_gas_balance_residual"].as_f64().unwrap() < 1e-6,
+            "{scene}: {s}"
+        );
+        assert_eq!(s.get("mean_tube_flux_kg_s").is_some(), tubes > 0, "{scene}");
+        if tubes > 1 {
+            let t = s["tubes"].as_array().expect("tubes");
+            assert_eq!(t.len(), tubes, "{scene}");
+            assert!(t.iter().all(|t| t["name"].is_string()), "{scene}");
+        }
+        if zones > 0 {
+            let z = s["zones"].as_array().expect("zones");
+            assert_eq!(z.len(), zones, "{scene}: {s}");
+            assert!(dir.join("zones.csv").exists(), "{scene}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_file(&copy);
+    }
+}

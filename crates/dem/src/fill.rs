@@ -32,6 +32,13 @@ impl Rng {
 fn clear_of_walls(walls: &WallSet, x: &Vector3<f64>, r: f64) -> bool {
     let mut ts: Vec<Touch> = Vec::new();
     walls.walls().iter().all(|w| {
+        // A mesh's distances are unsigned: a point outside an STL vessel
+        // (behind it) is as clear of its surface as one inside. The solid
+        // side says which (an analytic wall's negative distance already
+        // does).
+        if w.solid_at(x) {
+            return false;
+        }
         ts.clear();
         w.touches(x, r, &mut ts);
         ts.iter().all(|t| t.distance >= r)

@@ -275,3 +275,41 @@ fn a_particle_crossing_a_joined_edge_meets_the_next_wall() {
         dem.particles.velocity[0]
     );
 }
+
+/// A random fill of the box around an STL vessel (a revolved cylinder,
+/// open at both ends, its normals in, solid behind) places every sphere
+/// inside it: a mesh's distances are unsigned, and the box's corners lie
+/// outside the vessel as far from its surface as its inside does.
+#[test]
+fn random_fill_stays_inside_an_open_mesh_vessel() {
+    use granflow_walls::{Geometry, MeshSolid, MeshWall, tessellate::revolve};
+    let radius = 0.03;
+    // The profile from the top down: the revolved normals point to the
+    // axis (into the vessel), as a vessel's must.
+    let soup = revolve(&[(0.1, radius), (0.0, radius)], 64, 0.01).unwrap();
+    let mesh = MeshWall::new("vessel", &soup, false)
+        .unwrap()
+        .with_solid(MeshSolid::Behind);
+    assert!(
+        mesh.solid_at(&Vector3::new(0.029, 0.029, 0.05)),
+        "the corner is behind"
+    );
+    assert!(
+        !mesh.solid_at(&Vector3::new(0.0, 0.0, 0.05)),
+        "the axis is in front"
+    );
+    let mut walls = plate();
+    walls.push(Wall::fixed(Geometry::Mesh(Box::new(mesh))));
+    let mut p = Particles::new();
+    let lo = Vector3::new(-radius, -radius, 0.0);
+    let hi = Vector3::new(radius, radius, 0.1);
+    granflow_dem::fill::random_fill(&mut p, &walls, lo, hi, 500, |_| R, 1500.0, 1e-5, 7).unwrap();
+    // The polygon is inscribed: its flats lie r (1 - cos(pi/64)) inside.
+    let inner = radius * (std::f64::consts::PI / 64.0).cos();
+    for x in &p.position {
+        assert!(
+            x.xy().norm() <= inner - R + 1e-12,
+            "{x:?} outside the vessel"
+        );
+    }
+}
