@@ -132,6 +132,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         interval,
         drag_update,
         implicit_drag: false,
+        coarse_grain: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg)?;
     let weight = n as f64 * vp * (rho_p - gcfg.density) * 9.81 / (w * w);

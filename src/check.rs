@@ -62,6 +62,9 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
         scene.particles.count,
         scene.batch_mass()
     );
+    if scene.coarse_grain() != 1.0 {
+        coarse_grain_section(scene, &mut o);
+    }
     let scales = ContactScales::of(scene)?;
     contact_section(scene, &scales, &mut o);
     time_step_table(scene, &scales, &mut o)?;
@@ -78,7 +81,7 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
         "run: {:.3e} DEM steps, {:.3e} gas steps, {:.3e} particle-steps",
         steps,
         steps / scene.interval() as f64,
-        steps * scene.particles.count as f64
+        steps * scene.parcel_count() as f64
     );
     if probe {
         match checkpoint {
@@ -87,6 +90,43 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
         }
     }
     Ok(o)
+}
+
+/// The parcels of a coarse-grained scene: how many, their size, the
+/// largest `k` the cells and gaps allow, and a warning for each part
+/// fewer than 5 parcels across.
+fn coarse_grain_section(scene: &Scene, o: &mut String) {
+    let k = scene.coarse_grain();
+    let d = scene.max_diameter();
+    let (k_max, what) = scene.coarse_grain_limit();
+    let _ = writeln!(
+        o,
+        "coarse grain: k = {k}, each parcel {:.4} m standing for {:.3} particles: {} parcels for the {} real particles; at most k = {k_max:.3} (bound by {what})",
+        d,
+        scene.parcel_multiplicity(),
+        scene.parcel_count(),
+        scene.particles.count,
+    );
+    let cell = scene
+        .gas
+        .cell_size
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let mut across = vec![("the gas cells' smallest side".to_string(), cell)];
+    for t in &scene.parts().tubes {
+        across.push((format!("{} {:?}'s bore", t.key, t.name), t.inner_diameter));
+        across.push((format!("{} {:?}'s gap", t.key, t.name), t.gap));
+    }
+    for (what, width) in across {
+        let n = width / d;
+        if n < 5.0 {
+            let _ = writeln!(
+                o,
+                "  warning: {what} is {n:.2} parcels across ({width} m), fewer than 5: the parcels resolve it coarsely"
+            );
+        }
+    }
 }
 
 /// The smallest particle of the scene as a contact sphere.
@@ -206,7 +246,8 @@ fn gas_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), Sce
     let rho = app.gas_density;
     let mu = apparatus::gas_viscosity(scene)?;
     let s = Suspension {
-        diameter: scene.max_diameter(),
+        // The real particles' (a parcel's drag is k^3 times one's).
+        diameter: scene.max_diameter() / scene.coarse_grain(),
         particle_density: scene.particles.density,
         gas_density: rho,
         viscosity: mu,
@@ -359,8 +400,8 @@ fn mesh_section(scene: &Scene, app: &Apparatus, o: &mut String) {
 
 /// The memory the run needs, refused above 80 % of this machine's.
 fn memory_section(scene: &Scene, app: &Apparatus, o: &mut String) -> Result<(), SceneError> {
-    let bytes = scene.particles.count as f64 * BYTES_PER_PARTICLE
-        + app.mesh.cells() as f64 * BYTES_PER_CELL;
+    let bytes =
+        scene.parcel_count() as f64 * BYTES_PER_PARTICLE + app.mesh.cells() as f64 * BYTES_PER_CELL;
     let have = machine_memory();
     let _ = writeln!(
         o,
@@ -457,7 +498,7 @@ fn probe_poured(scene: &Scene, o: &mut String) -> Result<(), SceneError> {
         } else {
             0.0
         };
-        dem_rates.push(scene.particles.count as f64 / dem_per_step);
+        dem_rates.push(scene.parcel_count() as f64 / dem_per_step);
         estimates.push(steps * dem_per_step + steps / scene.interval() as f64 * gas_per_step);
     }
     let (r0, r1) = span(&dem_rates);
@@ -501,7 +542,7 @@ fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), Sc
     // particle-steps (4 intervals of the full Wurster), at least 2.
     sim.step()?;
     let g =
-        (2e7 / (scene.particles.count as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
+        (2e7 / (scene.parcel_count() as f64 * scene.interval() as f64)).clamp(2.0, 50.0) as usize;
     let (mut per, mut rates, mut shares) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..PROBE_ROUNDS {
         let s0 = sim.particle_steps();

@@ -46,12 +46,16 @@ impl Balance {
 impl Heat {
     /// Water in the films (kg).
     pub fn film_water(&self) -> f64 {
-        self.particles.iter().map(|p| p.film_mass).sum()
+        self.particles.iter().map(|p| p.film_mass).sum::<f64>() * self.multiplicity
     }
 
     /// Enthalpy of the particles and films (J, referred to `T_0`).
     pub fn particle_enthalpy(&self) -> f64 {
-        self.particles.iter().map(|p| p.enthalpy(&self.film)).sum()
+        self.particles
+            .iter()
+            .map(|p| p.enthalpy(&self.film))
+            .sum::<f64>()
+            * self.multiplicity
     }
 
     /// Vapour in the gas (kg).
@@ -123,7 +127,7 @@ impl Heat {
         };
         let (to, yo) = records::outlet_means(gas, kt, ky);
         let liquid = self.film_water();
-        let dry: f64 = self.particles.iter().map(|p| p.dry_mass).sum();
+        let dry: f64 = self.particles.iter().map(|p| p.dry_mass).sum::<f64>() * self.multiplicity;
         let row = HeatRow {
             time,
             outlet_temperature: to + T_REF,

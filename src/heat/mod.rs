@@ -116,8 +116,14 @@ pub struct Heat {
     pub film: FilmParams,
     /// The correlation.
     pub correlation: NusseltCorrelation,
-    /// Each particle with its film, by id.
+    /// Each particle with its film, by id: for a coarse-grained scene one
+    /// real particle of each parcel (its real diameter and dry mass), which
+    /// stands for all `multiplicity` of them.
     pub particles: Vec<WetParticle>,
+    /// Real particles per entry of `particles` (`k^3`; 1 for real
+    /// particles): the films' exchanges with the gas and the totals count
+    /// each film this many times.
+    pub multiplicity: f64,
     /// Suspension already handed to each film (kg), by id.
     pub taken: Vec<f64>,
     /// Totals.
@@ -244,6 +250,7 @@ impl Heat {
             film,
             correlation: h.correlation.correlation(),
             particles,
+            multiplicity: scene.parcel_multiplicity(),
             taken: vec![0.0; n],
             totals: HeatTotals::default(),
             last: HeatRates::default(),
@@ -368,8 +375,11 @@ impl Heat {
     /// (`deposited` by id, cumulative).
     pub fn feed_films(&mut self, deposited: &[f64]) -> Result<(), SceneError> {
         let (x, ts) = self.suspension;
+        let k3 = self.multiplicity;
         for (id, p) in self.particles.iter_mut().enumerate() {
-            let m = deposited[id] - self.taken[id];
+            // A parcel's deposit is its real particles' together; each
+            // film takes its share (exact at k = 1: x / 1 = x).
+            let m = (deposited[id] - self.taken[id]) / k3;
             if m <= 0.0 {
                 continue;
             }
@@ -386,10 +396,10 @@ impl Heat {
                 SceneError::physics("deposition on a film", format!("particle {id}: {e}"))
             })?;
             self.taken[id] = deposited[id];
-            self.totals.suspension_taken += m;
-            self.totals.water_to_films += d.water;
-            self.totals.refused += d.returned_mass;
-            self.totals.deposited_enthalpy += d.offered_enthalpy - d.returned_enthalpy;
+            self.totals.suspension_taken += m * k3;
+            self.totals.water_to_films += d.water * k3;
+            self.totals.refused += d.returned_mass * k3;
+            self.totals.deposited_enthalpy += (d.offered_enthalpy - d.returned_enthalpy) * k3;
         }
         Ok(())
     }
@@ -499,9 +509,16 @@ impl Heat {
             b.resize(len, 0.0);
         }
         let (mut evap, mut sensible, mut clamped, mut to_gas) = (0.0, 0.0, 0, 0.0);
+        let k3 = self.multiplicity;
         for i in 0..n {
             let (id, _, _) = state(i);
             let (s, cl) = self.out[id];
+            // The film stands for k^3 real particles (exact at k = 1).
+            let s = GasSources {
+                vapour_mass: s.vapour_mass * k3,
+                vapour_enthalpy: s.vapour_enthalpy * k3,
+                sensible_heat: s.sensible_heat * k3,
+            };
             clamped += usize::from(cl);
             let energy = s.sensible_heat + s.vapour_enthalpy;
             evap += s.vapour_mass;

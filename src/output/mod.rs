@@ -205,6 +205,9 @@ impl Output {
             "particles_in_scene".into(),
             json!(sim.scene.particles.count),
         );
+        if sim.scene.coarse_grain() != 1.0 {
+            summary.insert("coarse_grain".into(), json!(sim.scene.coarse_grain()));
+        }
         summary.insert("settle_time_s".into(), json!(sim.settle_time));
         summary.insert("coupled_time_s".into(), json!(sim.time));
         summary.insert("statistics_time_s".into(), json!(stats_time));

@@ -108,7 +108,7 @@ impl Scene {
     /// The top of the random-insertion region (m).
     pub fn fill_height(&self) -> f64 {
         let plate = PI * self.chamber_radius(0.0).powi(2);
-        let needed = self.particles.count as f64 * self.mean_particle_volume() / (0.3 * plate);
+        let needed = self.parcel_count() as f64 * self.mean_particle_volume() / (0.3 * plate);
         self.filling
             .height
             .unwrap_or(needed + 2.0 * self.max_diameter())

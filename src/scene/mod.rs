@@ -23,6 +23,7 @@ mod physics;
 mod sections;
 mod validate;
 mod validate_apparatus;
+mod validate_coarse;
 mod validate_heat;
 mod validate_parts;
 
@@ -175,8 +176,9 @@ impl Scene {
             && self.zone.is_empty())
     }
 
-    /// The particle diameters and number fractions.
-    pub fn sizes(&self) -> Vec<[f64; 2]> {
+    /// The real particles' diameters and number fractions, as the scene
+    /// names them.
+    pub fn real_sizes(&self) -> Vec<[f64; 2]> {
         match (&self.particles.sizes, self.particles.diameter) {
             (Some(s), _) => s.clone(),
             (None, Some(d)) => vec![[d, 1.0]],
@@ -184,12 +186,41 @@ impl Scene {
         }
     }
 
-    /// The largest particle diameter (m).
+    /// The coarse-graining factor `k` (1: the real particles).
+    pub fn coarse_grain(&self) -> f64 {
+        self.particles.coarse_grain
+    }
+
+    /// How many real particles a parcel stands for, `k^3`.
+    pub fn parcel_multiplicity(&self) -> f64 {
+        self.coarse_grain().powi(3)
+    }
+
+    /// The diameters and number fractions of what the DEM moves: the
+    /// parcels, `k` times the real diameters (the real ones at `k = 1`).
+    pub fn sizes(&self) -> Vec<[f64; 2]> {
+        let k = self.coarse_grain();
+        self.real_sizes()
+            .into_iter()
+            .map(|[d, f]| [k * d, f])
+            .collect()
+    }
+
+    /// The number of parcels the DEM moves: the real count over `k^3`,
+    /// rounded, at least one (the real count at `k = 1`).
+    pub fn parcel_count(&self) -> usize {
+        if self.coarse_grain() == 1.0 {
+            return self.particles.count;
+        }
+        ((self.particles.count as f64 / self.parcel_multiplicity()).round() as usize).max(1)
+    }
+
+    /// The largest diameter the DEM moves (m): a parcel's.
     pub fn max_diameter(&self) -> f64 {
         self.sizes().iter().map(|s| s[0]).fold(0.0, f64::max)
     }
 
-    /// The number-mean particle volume (m3).
+    /// The number-mean volume of what the DEM moves (m3): a parcel's.
     pub fn mean_particle_volume(&self) -> f64 {
         let sizes = self.sizes();
         let total: f64 = sizes.iter().map(|s| s[1]).sum();
@@ -199,9 +230,10 @@ impl Scene {
             .sum()
     }
 
-    /// Batch mass (kg).
+    /// Batch mass (kg): the parcels' (the real batch's, to the rounding of
+    /// the parcel count).
     pub fn batch_mass(&self) -> f64 {
-        self.particles.count as f64 * self.mean_particle_volume() * self.particles.density
+        self.parcel_count() as f64 * self.mean_particle_volume() * self.particles.density
     }
 
     /// DEM steps per gas step.

@@ -26,6 +26,19 @@ pub struct ParticlesSection {
     /// Integrate the rotation.
     #[serde(default = "d_true")]
     pub rotation: bool,
+    /// Coarse-graining factor `k` (>= 1): the run moves `count / k^3`
+    /// parcels of diameter `k d`, each standing for `k^3` of the particles
+    /// above (the count, diameters and density name the real particles).
+    #[serde(default = "d_grain", skip_serializing_if = "is_real_grain")]
+    pub coarse_grain: f64,
+}
+
+fn d_grain() -> f64 {
+    1.0
+}
+
+fn is_real_grain(k: &f64) -> bool {
+    *k == 1.0
 }
 
 /// `[material]`.

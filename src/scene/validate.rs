@@ -40,6 +40,7 @@ impl Scene {
         self.validate_scene()?;
         self.validate_particles()?;
         self.validate_gas()?;
+        self.validate_coarse_grain()?;
         self.validate_parts()?;
         self.validate_apparatus()?;
         self.validate_spray()?;
@@ -128,6 +129,13 @@ impl Scene {
                 }
             }
         }
+        range(
+            "particles.coarse_grain",
+            p.coarse_grain,
+            1.0,
+            20.0,
+            "(a parcel of k d for k^3 particles)",
+        )?;
         range("particles.density", p.density, 10.0, 25_000.0, "kg/m3")?;
         above(
             "particles.heat_capacity",
@@ -249,7 +257,7 @@ impl Scene {
             "s (at least filling.min_time)",
         )?;
         let plate = PI * self.chamber_radius(0.0).powi(2);
-        let needed = self.particles.count as f64 * self.mean_particle_volume() / (0.3 * plate);
+        let needed = self.parcel_count() as f64 * self.mean_particle_volume() / (0.3 * plate);
         let height = f.height.unwrap_or(needed + 2.0 * d);
         if let Some(h) = f.height {
             above("filling.height", h, 2.0 * d, top, "m (inside the chamber)")?;
@@ -260,7 +268,7 @@ impl Scene {
                 self.particles.count,
                 format!(
                     "the batch ({:.3e} m3 of solids) needs a fill height of {needed:.3} m at 30 % solids over the plate, more than the chamber holds (top {top} m)",
-                    self.particles.count as f64 * self.mean_particle_volume()
+                    self.parcel_count() as f64 * self.mean_particle_volume()
                 ),
             ));
         }

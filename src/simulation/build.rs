@@ -75,7 +75,7 @@ pub fn pour(scene: &Scene, app: &Apparatus) -> Result<Particles, SceneError> {
         &app.walls,
         app.fill.0,
         app.fill.1,
-        scene.particles.count,
+        scene.parcel_count(),
         |rng| {
             let u = rng.next_f64();
             cumulative
@@ -107,6 +107,7 @@ pub(crate) fn spray_state(
         .iter()
         .map(|z| {
             LevelDeposition::new(z.zone.clone(), Levels::Count(z.levels), Refusal::PassOn)
+                .and_then(|l| l.with_area_factor(scene.coarse_grain()))
                 .map_err(e)
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -199,8 +200,10 @@ impl Simulation {
                     format!("particle id {id} beyond the batch of {n}"),
                 ));
             }
-            d[id] = 2.0 * p.radius[i];
-            m[id] = p.mass[i];
+            // The heat model's films are the real particles' (exact at
+            // k = 1).
+            d[id] = 2.0 * p.radius[i] / scene.coarse_grain();
+            m[id] = p.mass[i] / scene.parcel_multiplicity();
         }
         let mut heat = Heat::new(&scene, &d, &m, apparatus.gas_density)?;
         if let Some(h) = &mut heat {
@@ -308,6 +311,7 @@ impl Simulation {
             interval: self.scene.interval(),
             drag_update: self.scene.gas.drag_update.update(),
             implicit_drag: self.scene.gas.implicit_drag,
+            coarse_grain: self.scene.coarse_grain(),
         }
     }
 

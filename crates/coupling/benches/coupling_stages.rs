@@ -82,6 +82,7 @@ fn bed() -> Coupling {
         interval: 50,
         drag_update: DragUpdate::Frozen,
         implicit_drag: false,
+        coarse_grain: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg).unwrap();
     c.run(5).unwrap();

@@ -79,6 +79,7 @@ fn cfg(interval: usize, vf: VoidFraction) -> CouplingConfig {
         interval,
         drag_update: granflow_coupling::DragUpdate::EveryStep,
         implicit_drag: false,
+        coarse_grain: 1.0,
     }
 }
 

@@ -73,6 +73,7 @@ pub struct LevelDeposition {
     edges: Vec<f64>,
     areas: Vec<f64>,
     refusal: Refusal,
+    area_factor: f64,
     members: Vec<(u32, u32)>,
     counts: Vec<usize>,
     order: Vec<u32>,
@@ -107,10 +108,46 @@ impl LevelDeposition {
             edges,
             areas,
             refusal,
+            area_factor: 1.0,
             members: Vec::new(),
             counts: vec![0; n + 1],
             order: Vec::new(),
         })
+    }
+
+    /// Each particle shades `factor` times its own projected area: a
+    /// coarse-grained parcel of `k` real diameters stands for `k^3` real
+    /// particles, whose projected area is `k^3 pi r^2 = k pi (k r)^2`, so
+    /// `factor = k` (1, the default, for real particles). Its share is
+    /// then its real particles' together.
+    ///
+    /// ```
+    /// use granflow_spray::{Levels, LevelDeposition, Refusal, Shape, SprayZone};
+    /// use nalgebra::Vector3;
+    /// // The paper's Wurster zone: 40 deg, 50 mm.
+    /// let cone = Shape::Cone { half_angle: 0.3491, length: 0.05 };
+    /// let zone = SprayZone::new(Vector3::zeros(), Vector3::z(), cone).unwrap();
+    /// // One parcel of k = 2 (3 mm particles) on the axis, 40 mm from the tip.
+    /// let x = [Vector3::new(0.0, 0.0, 0.04)];
+    /// let (mut one, mut parcel) = ([0.0], [0.0]);
+    /// LevelDeposition::new(zone.clone(), Levels::Count(10), Refusal::PassOn).unwrap()
+    ///     .deposit(&x, &[1.5e-3], &[false], 1e-3, 1e-3, &mut one).unwrap();
+    /// LevelDeposition::new(zone, Levels::Count(10), Refusal::PassOn).unwrap()
+    ///     .with_area_factor(2.0).unwrap()
+    ///     .deposit(&x, &[3.0e-3], &[false], 1e-3, 1e-3, &mut parcel).unwrap();
+    /// // Eight particles' shares: 2 x (2^2 the area).
+    /// assert!((parcel[0] / one[0] - 8.0).abs() < 1e-12);
+    /// ```
+    pub fn with_area_factor(mut self, factor: f64) -> Result<Self, SprayError> {
+        if !(factor >= 1.0 && factor.is_finite()) {
+            return Err(SprayError::InvalidParameter {
+                name: "area_factor",
+                value: factor,
+                expected: "at least 1 (a parcel's k)",
+            });
+        }
+        self.area_factor = factor;
+        Ok(self)
     }
 
     /// Number of levels.
@@ -196,6 +233,7 @@ impl LevelDeposition {
             ..DepositSummary::default()
         };
         let mut flux = sprayed;
+        let af = self.area_factor;
         for j in 0..nl {
             let range = self.counts[j]..self.counts[j + 1];
             if range.is_empty() || flux <= 0.0 {
@@ -203,7 +241,7 @@ impl LevelDeposition {
             }
             let sum_a: f64 = self.order[range.clone()]
                 .iter()
-                .map(|&i| std::f64::consts::PI * radii[i as usize].powi(2))
+                .map(|&i| std::f64::consts::PI * radii[i as usize].powi(2) * af)
                 .sum();
             let clamped = sum_a > self.areas[j];
             let denom = if clamped { sum_a } else { self.areas[j] };
@@ -214,7 +252,7 @@ impl LevelDeposition {
             for &i in &self.order[range] {
                 let i = i as usize;
                 // The ratio first: a share never exceeds the flux, even by an ulp.
-                let share = flux * (std::f64::consts::PI * radii[i].powi(2) / denom);
+                let share = flux * (std::f64::consts::PI * radii[i].powi(2) * af / denom);
                 if refuses[i] {
                     match self.refusal {
                         Refusal::PassOn => passed += share,

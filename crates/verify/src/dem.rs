@@ -85,6 +85,47 @@ fn config(dt: f64, lo: Vector3<f64>, hi: Vector3<f64>, gravity: f64) -> DemConfi
     }
 }
 
+/// Two spheres of radius `r` (the paper's material and density) meeting
+/// head on at relative speed `v` through the engine with step `dt`, the
+/// contact starting half a step in: the contact duration (interpolated
+/// where the gap changes sign) and the restitution achieved.
+pub(crate) fn pair_impact(r: f64, v: f64, e: f64, dt: f64) -> (f64, f64) {
+    let mut p = Particles::new();
+    // Gap so that contact begins half a step in (phase 0.5).
+    let gap = v * 0.5 * dt;
+    p.push(Vector3::new(0.0, 0.0, 0.0), r, 1500.0)
+        .expect("valid");
+    p.push(Vector3::new(0.0, 0.0, 2.0 * r + gap), r, 1500.0)
+        .expect("valid");
+    p.velocity[0] = Vector3::new(0.0, 0.0, 0.5 * v);
+    p.velocity[1] = Vector3::new(0.0, 0.0, -0.5 * v);
+    let model = ContactModel::new(ContactSpec::hertz_mindlin(e, 0.1)).expect("valid");
+    let mut dem = Dem::new(
+        p,
+        WallSet::new(),
+        model,
+        config(dt, Vector3::repeat(-0.05), Vector3::repeat(0.05), 0.0),
+    )
+    .expect("valid");
+    let (mut t_in, mut t_out, mut was) = (f64::NAN, f64::NAN, false);
+    let mut prev_gap = gap;
+    for _ in 0..200 {
+        let t0 = dem.time();
+        dem.step().expect("in bounds");
+        let x = &dem.particles.position;
+        let g = (x[1] - x[0]).norm() - 2.0 * r;
+        if !was && g < 0.0 {
+            t_in = t0 + dt * prev_gap / (prev_gap - g);
+            was = true;
+        } else if was && g >= 0.0 && t_out.is_nan() {
+            t_out = t0 + dt * prev_gap / (prev_gap - g);
+        }
+        prev_gap = g;
+    }
+    let vr = dem.particles.velocity[1].z - dem.particles.velocity[0].z;
+    (t_out - t_in, vr / v)
+}
+
 fn pair(_: &Options) -> Vec<Quantity> {
     const C: &str = "dem-pair-impact";
     let mut out = Vec::new();
@@ -92,42 +133,7 @@ fn pair(_: &Options) -> Vec<Quantity> {
     let pp = PairProperties::particle_particle(&sphere, &sphere);
     for v in [1.0, 11.0] {
         for e in [1.0, 0.8] {
-            let ((dur, rest), wall) = timed(|| {
-                let mut p = Particles::new();
-                // Gap so that contact begins half a step in (phase 0.5).
-                let gap = v * 1e-6;
-                p.push(Vector3::new(0.0, 0.0, 0.0), 1.5e-3, 1500.0)
-                    .expect("valid");
-                p.push(Vector3::new(0.0, 0.0, 3e-3 + gap), 1.5e-3, 1500.0)
-                    .expect("valid");
-                p.velocity[0] = Vector3::new(0.0, 0.0, 0.5 * v);
-                p.velocity[1] = Vector3::new(0.0, 0.0, -0.5 * v);
-                let model = ContactModel::new(ContactSpec::hertz_mindlin(e, 0.1)).expect("valid");
-                let mut dem = Dem::new(
-                    p,
-                    WallSet::new(),
-                    model,
-                    config(2e-6, Vector3::repeat(-0.05), Vector3::repeat(0.05), 0.0),
-                )
-                .expect("valid");
-                let (mut t_in, mut t_out, mut was) = (f64::NAN, f64::NAN, false);
-                let mut prev_gap = gap;
-                for _ in 0..200 {
-                    let t0 = dem.time();
-                    dem.step().expect("in bounds");
-                    let x = &dem.particles.position;
-                    let g = (x[1] - x[0]).norm() - 3e-3;
-                    if !was && g < 0.0 {
-                        t_in = t0 + 2e-6 * prev_gap / (prev_gap - g);
-                        was = true;
-                    } else if was && g >= 0.0 && t_out.is_nan() {
-                        t_out = t0 + 2e-6 * prev_gap / (prev_gap - g);
-                    }
-                    prev_gap = g;
-                }
-                let vr = dem.particles.velocity[1].z - dem.particles.velocity[0].z;
-                (t_out - t_in, vr / v)
-            });
+            let ((dur, rest), wall) = timed(|| pair_impact(1.5e-3, v, e, 2e-6));
             if e == 1.0 {
                 let tc = hertz_impact(&pp, v).expect("v > 0").duration;
                 // 0.5 %: the bar for dt = 2e-6 s.

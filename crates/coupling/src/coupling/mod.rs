@@ -55,6 +55,15 @@ pub struct CouplingConfig {
     /// (the gas's share uses its new velocity, the particles' the frozen
     /// one; the difference is reported).
     pub implicit_drag: bool,
+    /// Coarse-graining factor `k` (1: real particles): each particle is a
+    /// parcel of `k` real diameters standing for `k^3` real particles. The
+    /// drag law is evaluated at the real diameter (`2 r / k`) and applied
+    /// to the parcel's volume, so that a parcel feels `k^3` times the force
+    /// on one real particle at its slip and gas fraction (its terminal
+    /// velocity and minimum fluidization velocity are the real particle's);
+    /// the pressure force on the parcel's volume is `k^3` times one
+    /// particle's already.
+    pub coarse_grain: f64,
 }
 
 /// Wall time spent, by part (s).
@@ -155,6 +164,13 @@ impl Coupling {
                 name: "eps_min",
                 value: cfg.eps_min,
                 expected: "in (0, 1)",
+            });
+        }
+        if !(cfg.coarse_grain >= 1.0 && cfg.coarse_grain.is_finite()) {
+            return Err(CouplingError::InvalidParameter {
+                name: "coarse_grain",
+                value: cfg.coarse_grain,
+                expected: "at least 1 (a parcel of k real diameters)",
             });
         }
         if cfg.model != gas.config().model {
@@ -323,6 +339,8 @@ impl Coupling {
         let (x0, v0, r) = (&p.position, &p.velocity, &p.radius);
         let frozen_drag = self.cfg.drag_update == DragUpdate::Frozen || self.cfg.implicit_drag;
         let drag = self.cfg.drag;
+        // The real diameter of a parcel (exact at k = 1: x / 1 = x).
+        let grain = self.cfg.coarse_grain;
         let (rho0, mu0) = (gas.config().density, gas.config().viscosity);
         let props = self.cell_properties.as_ref();
         self.frozen.clear();
@@ -347,7 +365,7 @@ impl Coupling {
             // state the law refuses, reported at the first step.
             let k = if frozen_drag {
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
-                drag.slip(e, (u - v0[i]).norm(), 2.0 * r[i], rho, mu)
+                drag.slip(e, (u - v0[i]).norm(), 2.0 * r[i] / grain, rho, mu)
                     .map_or(f64::NAN, |s| vol * drag.law.k(&s))
             } else {
                 0.0
@@ -452,13 +470,25 @@ impl Coupling {
                 } = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
                 let drag = match cfg.drag_update {
-                    DragUpdate::EveryStep => {
-                        cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?
-                    }
+                    DragUpdate::EveryStep => cfg.drag.force(
+                        vol,
+                        eps,
+                        &u,
+                        &v[i],
+                        2.0 * r[i] / cfg.coarse_grain,
+                        rho,
+                        mu,
+                    )?,
                     DragUpdate::Frozen if k.is_finite() => (u - v[i]) * k,
-                    DragUpdate::Frozen => {
-                        cfg.drag.force(vol, eps, &u, &v[i], 2.0 * r[i], rho, mu)?
-                    }
+                    DragUpdate::Frozen => cfg.drag.force(
+                        vol,
+                        eps,
+                        &u,
+                        &v[i],
+                        2.0 * r[i] / cfg.coarse_grain,
+                        rho,
+                        mu,
+                    )?,
                 };
                 let (exchange, total) = match cfg.model {
                     ModelForm::A => (drag, drag - gp * vol),

@@ -123,6 +123,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64, plateau: bool) -> Fluidiz
         interval,
         drag_update: granflow_coupling::DragUpdate::EveryStep,
         implicit_drag: false,
+        coarse_grain: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let area = w * w;

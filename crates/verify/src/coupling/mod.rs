@@ -22,6 +22,7 @@ use nalgebra::Vector3;
 
 use crate::{Case, Options, Quantity, timed};
 
+mod coarse_grain;
 mod fluidization;
 
 use fluidization::{fluidization, fluidization_sweep};
@@ -45,6 +46,12 @@ pub fn cases() -> Vec<Case> {
             description: "a poured bed of 2,000 of the paper's particles, gas from 0.2 to 2.4 m/s: u_mf against Wen-Yu, plateau against the bed weight; --sweep: 10,000 particles",
             run: fluidization,
             sweep: Some(fluidization_sweep),
+        },
+        Case {
+            name: coarse_grain::CASE,
+            description: "coarse-grained parcels (k real diameters for k^3 particles): a parcel's fall against the real particle's terminal velocity, a parcel bed's Ergun gradient and u_mf against the real bed's, a parcel pair's restitution and contact time",
+            run: coarse_grain::parcels,
+            sweep: None,
         },
         Case {
             name: "momentum-conservation",
@@ -130,14 +137,25 @@ fn fall_ode(gas: &GasConfig, t: f64) -> f64 {
 }
 
 fn terminal(opts: &Options) -> Vec<Quantity> {
-    let mut out = terminal_with(opts, DragUpdate::EveryStep);
-    out.extend(terminal_with(opts, DragUpdate::Frozen));
+    let mut out = terminal_with(opts, DragUpdate::EveryStep, 1.0);
+    out.extend(terminal_with(opts, DragUpdate::Frozen, 1.0));
     out
 }
 
-fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
-    let tag = update_name(update);
-    const C: &str = "terminal-velocity-coupled";
+/// The fall of one particle, or at `k > 1` of one parcel of `k` real
+/// diameters (coarse-grained: the drag at the real diameter on the
+/// parcel's volume), against the real particle's fall.
+fn terminal_with(opts: &Options, update: DragUpdate, k: f64) -> Vec<Quantity> {
+    let tag = if k == 1.0 {
+        update_name(update).to_string()
+    } else {
+        format!("{}/k{k}", update_name(update))
+    };
+    let c_name = if k == 1.0 {
+        "terminal-velocity-coupled"
+    } else {
+        coarse_grain::CASE
+    };
     // A column of 0.3 x 0.3 x 45 m in cells of 0.1 x 0.1 x 0.3 m (the
     // particle is 5e-6 of a cell: eps 0.999995), closed below, outlet at the
     // top; the particle falls from rest near the top.
@@ -157,7 +175,7 @@ fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
         ];
         let gas = Gas::new(mesh, bc, air(dem_dt * interval as f64)).expect("valid");
         let mut p = Particles::new();
-        p.push(Vector3::new(0.5 * w, 0.5 * w, l - 0.05), R, RHO_P)
+        p.push(Vector3::new(0.5 * w, 0.5 * w, l - 0.05), k * R, RHO_P)
             .expect("valid");
         let dem = Dem::new(
             p,
@@ -174,6 +192,7 @@ fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
             interval,
             drag_update: update,
             implicit_drag: false,
+            coarse_grain: k,
         };
         let mut c = Coupling::new(dem, gas, cfg).expect("valid");
         let n = (t_end / (dem_dt * interval as f64)).round() as usize;
@@ -186,26 +205,35 @@ fn terminal_with(opts: &Options, update: DragUpdate) -> Vec<Quantity> {
     // 1e-3 against the particle's own ODE (an independent RK4 integration
     // with the same C_d): what remains is Wen-Yu's eps^-3.65 at eps
     // 0.999995 (2e-5), the gas the particle drags along in its cell (~1e-4)
-    // and the DEM's explicit drag over a 2e-5 s step.
+    // and the DEM's explicit drag over a 2e-5 s step. A parcel drags k^3
+    // times the gas momentum into the same cell (as its k^3 particles side
+    // by side would: 6e-5 measured at k = 1, 5e-4 at k = 2, 1.7e-3 at
+    // k = 3): 1e-4 k^3 more.
+    let tol = if k == 1.0 {
+        1e-3
+    } else {
+        1e-3 + 1e-4 * k.powi(3)
+    };
     let mut out = vec![
         Quantity::new(
-            C,
+            c_name,
             format!("fall_speed_at_{t_end}s_vs_single_particle_ode/{tag}"),
             ode,
             v,
-            1e-3,
+            tol,
             wall,
         )
         .param("intervals", steps)
         .param("drag_law", "wen-yu")
-        .param("drag_update", tag),
+        .param("drag_update", update_name(update))
+        .param("coarse_grain", k),
     ];
     if !opts.quick {
         // 1 %: the bar; the fall from rest is 6e-4 short of v_t at
         // 4.5 s (the ODE's own value).
         out.push(
             Quantity::new(
-                C,
+                c_name,
                 format!("fall_speed_vs_single_sphere_terminal/{tag}"),
                 vt,
                 v,
@@ -241,21 +269,34 @@ fn box_walls(w: f64) -> WallSet {
 /// gradient inside the bed, the measured porosity and the worst momentum
 /// mismatch per interval.
 fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) {
-    let (w, h, l) = (0.048, 0.006, 0.096);
+    run_packed_grained(u0, intervals, update, 1)
+}
+
+/// [`run_packed`] with parcels of `k` real diameters (`k` dividing 16):
+/// `(16 / k)^3` of them in the same lattice bed (the same porosity), cells
+/// of 2 parcel diameters.
+fn run_packed_grained(u0: f64, intervals: usize, update: DragUpdate, k: usize) -> (f64, f64, f64) {
+    let (w, h, l) = (0.048, 0.006 * k as f64, 0.096);
+    let r = R * k as f64;
+    let n = (16 / k).pow(3);
     let mut p = Particles::new();
-    let walls = box_walls(w);
+    // The eighth parcel of a row sits a parcel's radius from the side
+    // wall, which rounds to less than the radius in f64: a nanometre of
+    // slack in the box keeps it (the real lattice's box as it was).
+    let slack = if k == 1 { 0.0 } else { 1e-9 };
+    let walls = box_walls(w + slack);
     let placed = lattice_fill(
         &mut p,
         &walls,
         Vector3::zeros(),
-        Vector3::new(w, w, 0.048),
-        4096,
-        R,
+        Vector3::new(w, w, 0.048) + Vector3::repeat(slack),
+        n,
+        r,
         RHO_P,
         0.0,
     )
     .expect("lattice");
-    assert_eq!(placed, 4096);
+    assert_eq!(placed, n);
     let dem_dt = 2e-6;
     let interval = 100;
     let dem = Dem::new(
@@ -269,10 +310,11 @@ fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) 
         ),
     )
     .expect("valid");
+    let nc = 8 / k;
     let mesh = Mesh::new(
         Vector3::zeros(),
         Vector3::new(w, w, l),
-        [8, 8, (l / h) as usize],
+        [nc, nc, (l / h).round() as usize],
     )
     .expect("mesh");
     let bc = [
@@ -299,6 +341,7 @@ fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) 
         interval,
         drag_update: update,
         implicit_drag: false,
+        coarse_grain: k as f64,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let mut worst = 0.0f64;
@@ -309,12 +352,16 @@ fn run_packed(u0: f64, intervals: usize, update: DragUpdate) -> (f64, f64, f64) 
         worst = worst.max(mismatch);
     }
     let m = c.gas.mesh();
-    // Between the centres of layers 1 and 6 (z 9 and 39 mm), inside the bed
-    // (the bed is 48 mm deep); minus the gas's own hydrostatic gradient.
-    let (k0, k1) = (1isize, 6isize);
-    let dp = c.gas.p[m.idx(4, 4, k0)] - c.gas.p[m.idx(4, 4, k1)];
+    // Between the centres of layer 1 and of the layer a cell and a half
+    // below the bed's top (48 mm deep: z 9 and 39 mm in cells of 6 mm, 18
+    // and 30 mm in cells of 12 mm), inside the bed and away from the eps
+    // jump at its surface, whose face spreads the drop over the cells on
+    // either side; minus the gas's own hydrostatic gradient.
+    let (k0, k1) = (1isize, (0.048 / h).round() as isize - 2);
+    let mid = (nc / 2) as isize;
+    let dp = c.gas.p[m.idx(mid, mid, k0)] - c.gas.p[m.idx(mid, mid, k1)];
     let grad = dp / ((k1 - k0) as f64 * h) - c.gas.config().density * 9.81;
-    let eps = 1.0 - 4096.0 * 4.0 / 3.0 * std::f64::consts::PI * R.powi(3) / (w * w * 0.048);
+    let eps = 1.0 - n as f64 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) / (w * w * 0.048);
     (grad, eps, worst)
 }
 
