@@ -93,8 +93,8 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
 }
 
 /// The parcels of a coarse-grained scene: how many, their size, the
-/// largest `k` the cells and gaps allow, and a warning for each part
-/// fewer than 5 parcels across.
+/// largest `k` the cells and gaps allow, and a warning for each part (a
+/// tube's bore, its gap) fewer than 5 parcels across.
 fn coarse_grain_section(scene: &Scene, o: &mut String) {
     let k = scene.coarse_grain();
     let d = scene.max_diameter();
@@ -107,13 +107,7 @@ fn coarse_grain_section(scene: &Scene, o: &mut String) {
         scene.parcel_count(),
         scene.particles.count,
     );
-    let cell = scene
-        .gas
-        .cell_size
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
-    let mut across = vec![("the gas cells' smallest side".to_string(), cell)];
+    let mut across = Vec::new();
     for t in &scene.parts().tubes {
         across.push((format!("{} {:?}'s bore", t.key, t.name), t.inner_diameter));
         across.push((format!("{} {:?}'s gap", t.key, t.name), t.gap));
@@ -123,7 +117,7 @@ fn coarse_grain_section(scene: &Scene, o: &mut String) {
         if n < 5.0 {
             let _ = writeln!(
                 o,
-                "  warning: {what} is {n:.2} parcels across ({width} m), fewer than 5: the parcels resolve it coarsely"
+                "  warning: {what} is {n:.2} parcels across ({width:.4} m), fewer than 5: the parcels resolve it coarsely"
             );
         }
     }

@@ -104,11 +104,13 @@ fn limits_are_refused_with_the_figures() {
         "{e}"
     );
     // The paper's Wurster: its 15 mm gap takes parcels of 7.5 mm at most
-    // (k = 2.5), its cells of 7.5 mm parcels of 5 mm (k = 1.667).
+    // (k = 2.5), its cells of 10 x 10 x 7.5 mm (a cube of 9.09 mm) parcels
+    // of 6.06 mm (k = 2.019).
     let wurster =
         |k: &str| WURSTER.replace("[particles]", &format!("[particles]\ncoarse_grain = {k}"));
-    let e = refused(&wurster("2.0"));
-    assert!(e.contains("gas cells") && e.contains("k = 1.667"), "{e}");
+    let e = refused(&wurster("2.1"));
+    assert!(e.contains("gas cells") && e.contains("k = 2.019"), "{e}");
+    assert!(Scene::load(&wurster("2.0"), "k 2").is_ok());
     let coarse = wurster("3.0").replace(
         "cell_size = [0.01, 0.01, 0.0075]",
         "cell_size = [0.015, 0.015, 0.015]",

@@ -2,11 +2,12 @@
 //! a parcel of `k d` must fit the gas mesh and the apparatus's gaps as a
 //! particle does, or the run resolves neither.
 //!
-//! - **Gas cells.** A parcel no larger than 2/3 of a cell's smallest side
-//!   (a cell at least 1.5 parcel diameters): a parcel's volume then spans
-//!   at most two cells along an axis, as the void-fraction kernels assume;
-//!   larger parcels make the gas fraction of a cell swing by a parcel's
-//!   volume as it crosses.
+//! - **Gas cells.** A parcel no larger than 2/3 of a cell, measured as the
+//!   side of the cube of the cell's volume (a cell of at least 1.5^3 = 3.4
+//!   parcel volumes): the gas fraction of a cell swings by a parcel's
+//!   volume over the cell's as a parcel crosses, which the volume ratio
+//!   sets, not the cell's shortest side. The paper's cells of 10 x 10 x
+//!   7.5 mm are cubes of 9.09 mm: parcels of 6.06 mm at most, k = 2.02.
 //! - **Gaps.** A parcel no larger than half the narrowest gap a particle
 //!   must pass (a draft tube's gap over the plate): two parcels across, the
 //!   least that lets the annulus feed the tube as a granular flow rather
@@ -24,15 +25,12 @@ impl Scene {
     /// allow, with the part that bounds it (`(k_max, what)`).
     pub fn coarse_grain_limit(&self) -> (f64, String) {
         let d = self.real_sizes().iter().map(|s| s[0]).fold(0.0, f64::max);
-        let cell = self
-            .gas
-            .cell_size
-            .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min);
+        let cell = self.equivalent_cell();
         let mut limit = (
             cell / (1.5 * d),
-            format!("the gas cells ({cell} m: a parcel at most 2/3 of a cell)"),
+            format!(
+                "the gas cells (a cube of their volume {cell:.5} m across: a parcel at most 2/3 of it)"
+            ),
         );
         for t in &self.parts().tubes {
             let k = t.gap / (2.0 * d);
@@ -47,6 +45,11 @@ impl Scene {
             }
         }
         limit
+    }
+
+    /// The side of the cube of a gas cell's volume (m).
+    pub fn equivalent_cell(&self) -> f64 {
+        self.gas.cell_size.iter().product::<f64>().cbrt()
     }
 
     pub(super) fn validate_coarse_grain(&self) -> Result<(), SceneError> {
