@@ -65,6 +65,10 @@ else
 fi
 "$bin" report "$tmp/verify.jsonl" --output "$gen/verify.md"
 target/release/examples/fluidization_plot "$gen/fluidization.png" < "$tmp/verify.jsonl"
+grep '"case":"stl-apparatus-matches-analytic"' "$tmp/verify.jsonl" > "$tmp/stl.jsonl"
+"$bin" report "$tmp/stl.jsonl" --output "$gen/verify_stl.md"
+grep '"case":"coarse-grain-parcels"' "$tmp/verify.jsonl" > "$tmp/coarse.jsonl"
+"$bin" report "$tmp/coarse.jsonl" --output "$gen/verify_coarse.md"
 "$bin" report "$tmp/sweep.jsonl" --sweep-knob dt_over_rayleigh --output "$gen/hertz_sweep.md"
 "$bin" report "$tmp/walls.jsonl" --output "$gen/walls_sweep.md"
 "$bin" report "$tmp/energy.jsonl" --sweep-knob dt --output "$gen/energy_sweep.md"
@@ -86,6 +90,15 @@ for scene in wurster top_spray wurster_quick top_spray_quick top_spray_hmt; do
 done
 target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs.md"
+target/release/examples/run_summary_table book/src/runs/parts/*.summary.json > "$tmp/runs.md"
+mv "$tmp/runs.md" "$gen/runs_parts.md"
+target/release/examples/zones_table \
+  "three tubes (scenes/multi_tube.toml)" book/src/runs/parts/multi_tube.summary.json > "$tmp/zones.md"
+mv "$tmp/zones.md" "$gen/zones_parts.md"
+target/release/examples/zones_table \
+  "the paper's Wurster with four probes (scenes/wurster_probes.toml), continued from its 5.5 s checkpoint" \
+  book/src/runs/parts/wurster_probes.summary.json > "$tmp/zones.md"
+mv "$tmp/zones.md" "$gen/zones_probes.md"
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
   book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json \
   "full Wurster (45,000 particles), its first 0.72 s" book/src/runs/wurster_full_072.summary.json - \
