@@ -99,6 +99,20 @@ target/release/examples/zones_table \
   "the paper's Wurster with four probes (scenes/wurster_probes.toml), continued from its 5.5 s checkpoint" \
   book/src/runs/parts/wurster_probes.summary.json > "$tmp/zones.md"
 mv "$tmp/zones.md" "$gen/zones_probes.md"
+for run in wurster:wurster45k top_spray:topspray45k; do
+  scene=${run%%:*}
+  kept=${run##*:}
+  for k in 1.5 2 3; do
+    c=book/src/runs/coarse/${scene}_k$k
+    [ -f "$c.summary.json" ] || continue
+    python3 runs/coarse_error.py "book/src/runs/${scene}_full.summary.json" "book/src/runs/${scene}_full_rtd.csv" \
+      "runs/$kept/timeseries.csv.gz" "$c.summary.json" "${c}_rtd.csv" "${c}_timeseries.csv.gz" > "$tmp/coarse.md"
+    mv "$tmp/coarse.md" "$gen/coarse_${scene}_k$k.md"
+  done
+done
+target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1 and k = 2" \
+  "k = 1 (45,000 particles)" book/src/runs/wurster_full_rtd.csv \
+  "k = 2 (5,625 parcels)" book/src/runs/coarse/wurster_k2_rtd.csv
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
   book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json \
   "full Wurster (45,000 particles), its first 0.72 s" book/src/runs/wurster_full_072.summary.json - \
