@@ -113,6 +113,9 @@ done
 target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1 and k = 2" \
   "k = 1 (45,000 particles)" book/src/runs/wurster_full_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/wurster_k2_rtd.csv
+target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_top_spray.png" "the paper's top-spray: the RTD at k = 1 and k = 2" \
+  "k = 1 (45,000 particles)" book/src/runs/top_spray_full_rtd.csv \
+  "k = 2 (5,625 parcels)" book/src/runs/coarse/top_spray_k2_rtd.csv
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
   book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json \
   "full Wurster (45,000 particles), its first 0.72 s" book/src/runs/wurster_full_072.summary.json - \

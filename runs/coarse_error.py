@@ -98,10 +98,13 @@ def main():
         fw = windows(fr, fc, name, start, end, width, s_full)
         cw = windows(cr, cc, name, cstart, cend, width, s_cg)
         fm, cm = statistics.mean(fw), statistics.mean(cw)
+        if fm == 0.0 and cm == 0.0:
+            continue  # not in this apparatus (a tube's flux without a tube)
         sd = statistics.stdev(fw) if len(fw) > 1 else math.nan
+        ratio = f"{(cm - fm) / sd:+.2f}" if sd > 0.0 else "-"
         print(
             f"| {label} | {fmt.format(fm)} | {fmt.format(cm)} | {fmt.format(cm - fm)} | "
-            f"{fmt.format(sd)} | {(cm - fm) / sd:+.2f} |"
+            f"{fmt.format(sd)} | {ratio} |"
         )
 
     def q(s, key, i):
@@ -122,6 +125,8 @@ def main():
         ("wall time of the coupled run (s)", wall(fr, fc), wall(cr, cc), "{:.0f}"),
     ]
     for label, a, b, fmt in plain:
+        if math.isnan(a) and math.isnan(b):
+            continue  # not in this apparatus (a tube's cycles without a tube)
         print(f"| {label} | {fmt.format(a)} | {fmt.format(b)} | {fmt.format(b - a)} | - | - |")
 
 
