@@ -469,18 +469,12 @@ impl Coupling {
                     viscosity: mu,
                 } = frozen[i];
                 let vol = 4.0 / 3.0 * std::f64::consts::PI * r[i].powi(3);
+                // The frozen coefficient where the law gave one, else the
+                // law at the present slip (every step, or a refused state
+                // reported by the law).
                 let drag = match cfg.drag_update {
-                    DragUpdate::EveryStep => cfg.drag.force(
-                        vol,
-                        eps,
-                        &u,
-                        &v[i],
-                        2.0 * r[i] / cfg.coarse_grain,
-                        rho,
-                        mu,
-                    )?,
                     DragUpdate::Frozen if k.is_finite() => (u - v[i]) * k,
-                    DragUpdate::Frozen => cfg.drag.force(
+                    _ => cfg.drag.force(
                         vol,
                         eps,
                         &u,
