@@ -15,7 +15,7 @@ use granflow_drag::correlations::{Suspension, minimum_fluidization_wen_yu, termi
 
 use crate::apparatus::{self, Apparatus};
 use crate::error::SceneError;
-use crate::scene::Scene;
+use crate::scene::{Scene, ZoneShapeKey, ZoneSpec};
 use crate::simulation::Simulation;
 
 /// The impact speed the contact time is quoted at (m/s): the gas speed in
@@ -121,6 +121,36 @@ fn coarse_grain_section(scene: &Scene, o: &mut String) {
             );
         }
     }
+    for z in &scene.parts().zones {
+        let (share, widest) = zone_share_under(z, 5.0 * d);
+        if share > 0.0 {
+            let _ = writeln!(
+                o,
+                "  warning: {} {:?} is fewer than 5 parcels across over {:.0} % of its length (at most {:.2} parcels across): which parcels it holds, and for how long, is resolved by a few parcels",
+                z.key,
+                z.name,
+                100.0 * share,
+                widest / d,
+            );
+        }
+    }
+}
+
+/// The share of a zone's length over which it is narrower than `width`
+/// (a cone's or cylinder's diameter, a hollow cone's sheet measured
+/// across the axis on one side), and its greatest width.
+fn zone_share_under(z: &ZoneSpec, width: f64) -> (f64, f64) {
+    // width(s) = s * slope for the cones, constant for the cylinder
+    let slope = match z.shape {
+        ZoneShapeKey::Cone => 2.0 * (0.5 * z.angle).tan(),
+        ZoneShapeKey::Bicone => (0.5 * z.angle).tan() - (0.5 * z.inner_angle).tan(),
+        ZoneShapeKey::Cylinder => {
+            let w = 2.0 * z.radius;
+            return (if w < width { 1.0 } else { 0.0 }, w);
+        }
+    };
+    let widest = slope * z.length;
+    ((width / widest).min(1.0), widest)
 }
 
 /// The smallest particle of the scene as a contact sphere.
@@ -574,4 +604,62 @@ fn probe_checkpoint(scene: &Scene, path: &Path, o: &mut String) -> Result<(), Sc
         wall(p1 * left)
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn zone(shape: ZoneShapeKey, angle: f64, inner_angle: f64, radius: f64) -> ZoneSpec {
+        ZoneSpec {
+            key: "zone".into(),
+            name: "z".into(),
+            nozzle: 0,
+            shape,
+            angle,
+            inner_angle,
+            radius,
+            length: 0.05,
+            deposit: true,
+            levels: 10,
+        }
+    }
+
+    #[test]
+    fn zone_width_share_is_the_cones_geometry() {
+        // The paper's cone (40 deg, 50 mm) and parcels of 6 mm: 5 parcels
+        // (30 mm) across at s = 0.03 / (2 tan 20 deg) = 41.21 mm of 50, its
+        // mouth 36.40 mm wide; exact geometry, so to round-off.
+        let (share, widest) = zone_share_under(
+            &zone(ZoneShapeKey::Cone, 40f64.to_radians(), 0.0, 0.0),
+            0.03,
+        );
+        assert!((widest - 0.1 * 20f64.to_radians().tan()).abs() < 1e-15);
+        assert!((share - 0.03 / widest).abs() < 1e-15 && (share - 0.8243).abs() < 1e-4);
+        // A hollow cone's sheet between 30 and 40 deg (half-angles 15 and
+        // 20): s (tan 20 - tan 15) = 0.05 * 0.09602 = 4.80 mm at its mouth,
+        // all of it under 30 mm.
+        let (share, widest) = zone_share_under(
+            &zone(
+                ZoneShapeKey::Bicone,
+                40f64.to_radians(),
+                30f64.to_radians(),
+                0.0,
+            ),
+            0.03,
+        );
+        assert_eq!(share, 1.0);
+        assert!(
+            (widest - 0.05 * (20f64.to_radians().tan() - 15f64.to_radians().tan())).abs() < 1e-15
+        );
+        // A cylinder is all under or all over.
+        assert_eq!(
+            zone_share_under(&zone(ZoneShapeKey::Cylinder, 0.0, 0.0, 0.01), 0.03),
+            (1.0, 0.02)
+        );
+        assert_eq!(
+            zone_share_under(&zone(ZoneShapeKey::Cylinder, 0.0, 0.0, 0.02), 0.03),
+            (0.0, 0.04)
+        );
+    }
 }

@@ -121,6 +121,29 @@ fn limits_are_refused_with_the_figures() {
 }
 
 #[test]
+fn check_warns_of_the_parts_few_parcels_span() {
+    // The paper's Wurster at k = 2: parcels of 6 mm, its gap of 15 mm is
+    // 2.5 across, its bore of 86 mm 14.3 (no warning), its 50 mm cone of
+    // 40 deg is under 30 mm wide over 82 % of its length.
+    let scene = Scene::load(
+        &WURSTER.replace("[particles]", "[particles]\ncoarse_grain = 2.0"),
+        "k 2",
+    )
+    .unwrap();
+    let o = granflow::check::check(&scene, false, None).unwrap();
+    assert!(o.contains("gap is 2.50 parcels across"), "{o}");
+    assert!(!o.contains("bore is"), "{o}");
+    assert!(
+        o.contains("fewer than 5 parcels across over 82 % of its length"),
+        "{o}"
+    );
+    // At k = 1 nothing is said of parcels.
+    let full = Scene::load(WURSTER, "k 1").unwrap();
+    let o = granflow::check::check(&full, false, None).unwrap();
+    assert!(!o.contains("parcels across"), "{o}");
+}
+
+#[test]
 fn a_restart_with_another_k_is_refused() {
     let scene = tiny(TINY);
     let mut s = started(scene);
