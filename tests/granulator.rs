@@ -97,6 +97,32 @@ fn restart_is_bit_identical_for(scene: Scene) {
     assert!(same_bits(&sa.deposited, &sc.deposited));
     // The whole checkpoint of both, but for the wall-time stage timers.
     assert_eq!(a.time.to_bits(), c.time.to_bits());
+    // The summary's state hash says the same in one number, and changes
+    // with one bit of one particle's velocity.
+    assert_eq!(checkpoint::state_hash(&a), checkpoint::state_hash(&c));
+    let h = checkpoint::state_hash(&c);
+    let v = &mut c.engine.dem_mut().particles.velocity[7];
+    v.x = f64::from_bits(v.x.to_bits() ^ 1);
+    assert_ne!(checkpoint::state_hash(&c), h);
+}
+
+/// The state hash of a coupled run is the same on one thread and on two
+/// (the project's determinism for any thread count, as the summary
+/// reports it).
+#[test]
+fn state_hash_is_the_same_for_any_thread_count() {
+    let hash = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool");
+        pool.install(|| {
+            let mut s = settled(tiny());
+            run(&mut s, 10);
+            checkpoint::state_hash(&s)
+        })
+    };
+    assert_eq!(hash(1), hash(2));
 }
 
 #[test]

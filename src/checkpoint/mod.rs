@@ -21,9 +21,11 @@
 //! damaged, is refused with what was found.
 
 pub mod bytes;
+mod hash;
 mod scene_match;
 mod state;
 
+pub use hash::{state_hash, state_hash_hex};
 pub use scene_match::FORK_MAY_CHANGE;
 use scene_match::{differences, refused_differences};
 use state::*;

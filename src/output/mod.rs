@@ -211,6 +211,10 @@ impl Output {
         summary.insert("settle_time_s".into(), json!(sim.settle_time));
         summary.insert("coupled_time_s".into(), json!(sim.time));
         summary.insert("statistics_time_s".into(), json!(stats_time));
+        summary.insert(
+            "state_hash".into(),
+            json!(crate::checkpoint::state_hash_hex(sim)),
+        );
         summary.insert("wall_s".into(), json!(wall_s));
         summary.insert("particle_steps_per_s".into(), json!(rate));
         if !self.forked_with.is_empty() {
