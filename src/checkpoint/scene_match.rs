@@ -53,11 +53,12 @@ pub(super) const SETTLED_MAY_CHANGE: [&str; 8] = [
 /// settings and the apparatus are rebuilt from the scene at a restore, so
 /// the checkpointed state continues under the new settings. A fork is a
 /// new run from the same state, bit-identical to nothing.
-pub const FORK_MAY_CHANGE: [&str; 11] = [
+pub const FORK_MAY_CHANGE: [&str; 12] = [
     "scene.dem_dt",
     "gas.drag",
     "gas.drag_update",
     "gas.void_fraction",
+    "gas.void_fraction_spread",
     "gas.eps_min",
     "gas.pressure_tolerance",
     "gas.divergence_tolerance",

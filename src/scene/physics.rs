@@ -157,6 +157,11 @@ pub struct GasSection {
     /// Particle volume to gas fraction.
     #[serde(default)]
     pub void_fraction: VoidFractionKey,
+    /// The sphere a particle's volume is divided over, in its radii (1:
+    /// the particle itself; `divided` only). For parcels: see the
+    /// coarse-graining chapter.
+    #[serde(default = "d_spread", skip_serializing_if = "is_unit_spread")]
+    pub void_fraction_spread: f64,
     /// Lower clamp of the gas fraction.
     #[serde(default = "d_eps_min")]
     pub eps_min: f64,
@@ -202,6 +207,7 @@ impl Default for GasSection {
             implicit_drag: true,
             model: ModelKey::default(),
             void_fraction: VoidFractionKey::default(),
+            void_fraction_spread: d_spread(),
             eps_min: d_eps_min(),
             cell_size: d_cell_size(),
             max_substeps: d_substeps(),
@@ -353,6 +359,14 @@ fn d_temperature() -> f64 {
 
 fn d_pressure() -> f64 {
     101_325.0
+}
+
+fn d_spread() -> f64 {
+    1.0
+}
+
+fn is_unit_spread(s: &f64) -> bool {
+    *s == 1.0
 }
 
 fn d_eps_min() -> f64 {

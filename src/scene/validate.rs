@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use super::Scene;
+use super::{Scene, VoidFractionKey};
 use crate::error::SceneError;
 
 /// `lo <= value <= hi`, finite.
@@ -206,6 +206,20 @@ impl Scene {
             above("gas.flow_rate", q, 0.0, 100.0, "m3/s")?;
         }
         above("gas.eps_min", g.eps_min, 0.0, 0.99, "")?;
+        range(
+            "gas.void_fraction_spread",
+            g.void_fraction_spread,
+            1.0,
+            10.0,
+            "particle radii",
+        )?;
+        if g.void_fraction_spread != 1.0 && g.void_fraction != VoidFractionKey::Divided {
+            return Err(SceneError::value(
+                "gas.void_fraction_spread",
+                g.void_fraction_spread,
+                "spreads the divided rule's sphere: it needs gas.void_fraction = \"divided\"",
+            ));
+        }
         let d = self.max_diameter();
         for (k, h) in g.cell_size.iter().enumerate() {
             range(

@@ -312,6 +312,7 @@ impl Simulation {
             drag_update: self.scene.gas.drag_update.update(),
             implicit_drag: self.scene.gas.implicit_drag,
             coarse_grain: self.scene.coarse_grain(),
+            void_fraction_spread: self.scene.gas.void_fraction_spread,
         }
     }
 

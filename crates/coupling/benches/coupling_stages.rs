@@ -83,6 +83,7 @@ fn bed() -> Coupling {
         drag_update: DragUpdate::Frozen,
         implicit_drag: false,
         coarse_grain: 1.0,
+        void_fraction_spread: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg).unwrap();
     c.run(5).unwrap();

@@ -65,6 +65,7 @@
 //!     drag_update: DragUpdate::EveryStep,
 //!     implicit_drag: false,
 //!     coarse_grain: 1.0,
+//!     void_fraction_spread: 1.0,
 //! };
 //! let mut bed = Coupling::new(dem, gas, c)?;
 //! for _ in 0..10 {

@@ -346,6 +346,7 @@ pub(crate) fn compute(
     mesh: &Mesh,
     positions: &[Vector3<f64>],
     radii: &[f64],
+    spread: f64,
     eps_min: f64,
     weights: &mut Vec<(u32, f64)>,
     offsets: &mut Vec<u32>,
@@ -368,7 +369,10 @@ pub(crate) fn compute(
             let mut ends = Vec::with_capacity(xs.len());
             let mut moved = Vec::with_capacity(xs.len());
             for (k, (x, &r)) in xs.iter().zip(rs).enumerate() {
-                moved.push(particle_cells(method, mesh, x, r, &mut w).ok_or(b * BLOCK + k)?);
+                // (At a spread of 1, `1.0 * r` is `r`: the same bits.)
+                moved.push(
+                    particle_cells(method, mesh, x, spread * r, &mut w).ok_or(b * BLOCK + k)?,
+                );
                 ends.push(w.len() as u32);
             }
             Ok((w, ends, moved))

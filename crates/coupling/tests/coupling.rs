@@ -80,6 +80,7 @@ fn cfg(interval: usize, vf: VoidFraction) -> CouplingConfig {
         drag_update: granflow_coupling::DragUpdate::EveryStep,
         implicit_drag: false,
         coarse_grain: 1.0,
+        void_fraction_spread: 1.0,
     }
 }
 

@@ -22,6 +22,7 @@ impl Coupling {
             self.gas.mesh(),
             &p.position,
             &p.radius,
+            cfg.void_fraction_spread,
             cfg.eps_min,
             &mut self.weights,
             &mut self.offsets,

@@ -64,6 +64,12 @@ pub struct CouplingConfig {
     /// the pressure force on the parcel's volume is `k^3` times one
     /// particle's already.
     pub coarse_grain: f64,
+    /// The sphere a particle's volume is divided over (the divided rule),
+    /// in its radii (1: the particle itself). Larger spheres smooth the
+    /// gas fraction a parcel makes and sees: a parcel of `k` diameters in
+    /// cells of a few real diameters is `k^3` times a particle's volume in
+    /// its cell, and drops its own cell's gas fraction by as much.
+    pub void_fraction_spread: f64,
 }
 
 /// Wall time spent, by part (s).
@@ -166,6 +172,13 @@ impl Coupling {
                 expected: "in (0, 1)",
             });
         }
+        if !(cfg.void_fraction_spread >= 1.0 && cfg.void_fraction_spread <= 10.0) {
+            return Err(CouplingError::InvalidParameter {
+                name: "void_fraction_spread",
+                value: cfg.void_fraction_spread,
+                expected: "in [1, 10] particle radii",
+            });
+        }
         if !(cfg.coarse_grain >= 1.0 && cfg.coarse_grain.is_finite()) {
             return Err(CouplingError::InvalidParameter {
                 name: "coarse_grain",
@@ -187,6 +200,7 @@ impl Coupling {
             gas.mesh(),
             &p.position,
             &p.radius,
+            cfg.void_fraction_spread,
             cfg.eps_min,
             &mut weights,
             &mut offsets,

@@ -124,6 +124,7 @@ pub fn fluidization_curve(n: usize, w: f64, hold: f64, plateau: bool) -> Fluidiz
         drag_update: granflow_coupling::DragUpdate::EveryStep,
         implicit_drag: false,
         coarse_grain: 1.0,
+        void_fraction_spread: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let area = w * w;

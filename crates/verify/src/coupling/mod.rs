@@ -193,6 +193,7 @@ fn terminal_with(opts: &Options, update: DragUpdate, k: f64) -> Vec<Quantity> {
             drag_update: update,
             implicit_drag: false,
             coarse_grain: k,
+            void_fraction_spread: 1.0,
         };
         let mut c = Coupling::new(dem, gas, cfg).expect("valid");
         let n = (t_end / (dem_dt * interval as f64)).round() as usize;
@@ -342,6 +343,7 @@ fn run_packed_grained(u0: f64, intervals: usize, update: DragUpdate, k: usize) -
         drag_update: update,
         implicit_drag: false,
         coarse_grain: k as f64,
+        void_fraction_spread: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg).expect("valid");
     let mut worst = 0.0f64;
