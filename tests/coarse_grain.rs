@@ -121,6 +121,39 @@ fn limits_are_refused_with_the_figures() {
 }
 
 #[test]
+fn a_spread_is_refused_out_of_range_and_without_the_divided_rule() {
+    let refused = |text: &str| match Scene::load(text, "scene") {
+        Ok(_) => panic!("accepted"),
+        Err(e) => e.to_string(),
+    };
+    let spread = |v: &str| {
+        WURSTER.replace(
+            "void_fraction = \"divided\"",
+            &format!("void_fraction = \"divided\"\nvoid_fraction_spread = {v}"),
+        )
+    };
+    for v in ["0.5", "10.5", "nan"] {
+        let e = refused(&spread(v));
+        assert!(e.contains("gas.void_fraction_spread"), "{v}: {e}");
+    }
+    let e = refused(
+        &spread("3.0").replace("void_fraction = \"divided\"", "void_fraction = \"centre\""),
+    );
+    assert!(
+        e.contains("gas.void_fraction_spread") && e.contains("divided"),
+        "{e}"
+    );
+    // Accepted and resolved with the key; left out at 1 (the same scene).
+    let s = Scene::load(&spread("3.0"), "spread").unwrap();
+    assert!(s.resolved_toml().contains("void_fraction_spread = 3.0"));
+    let one = Scene::load(&spread("1.0"), "one").unwrap();
+    assert_eq!(
+        one.resolved_toml(),
+        Scene::load(WURSTER, "w").unwrap().resolved_toml()
+    );
+}
+
+#[test]
 fn check_warns_of_the_parts_few_parcels_span() {
     // The paper's Wurster at k = 2: parcels of 6 mm, its gap of 15 mm is
     // 2.5 across, its bore of 86 mm 14.3 (no warning), its 50 mm cone of

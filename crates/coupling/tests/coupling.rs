@@ -164,6 +164,57 @@ fn a_particle_at_a_cell_corner_is_shared_by_eight_cells() {
     assert_eq!(full, 1);
 }
 
+/// A particle at a cell's centre divided over a sphere 4 times its radius
+/// (6 mm, a cell): of the rule's 32 sub-volume centres (offsets of 1/4 and
+/// 3/4 of the sphere's radius per axis, inside it), the 8 with every
+/// offset 1/4 lie in the home cell, the 4 with one offset 3/4 in each of
+/// the 6 face neighbours (3/4 r is 4.5 mm, past the cell's 3 mm half
+/// width), none in the edge neighbours (two offsets of 3/4 lie outside
+/// the sphere): shares of 8/32 and 6 x 4/32, exact counts. The particle's
+/// own cell holds a quarter of its volume instead of all of it.
+#[test]
+fn a_spread_divides_a_particle_over_its_neighbours() {
+    let x = Vector3::new(0.009, 0.009, 0.021);
+    let vp = 4.0 / 3.0 * std::f64::consts::PI * R.powi(3);
+    let mut c4 = cfg(50, VoidFraction::Divided);
+    c4.void_fraction_spread = 4.0;
+    let c = Coupling::new(dem(one(x), 2e-6), gas(1e-4), c4).unwrap();
+    let m = c.gas.mesh();
+    let vc = m.cell_volume();
+    let eps = &c.void_fraction().eps;
+    let share = |i: isize, j: isize, k: isize| (1.0 - eps[m.idx(i, j, k)]) * vc / vp;
+    assert!((share(1, 1, 3) - 0.25).abs() < 1e-12);
+    for (i, j, k) in [
+        (0, 1, 3),
+        (2, 1, 3),
+        (1, 0, 3),
+        (1, 2, 3),
+        (1, 1, 2),
+        (1, 1, 4),
+    ] {
+        assert!((share(i, j, k) - 0.125).abs() < 1e-12, "cell {i} {j} {k}");
+    }
+    assert_eq!(eps.iter().filter(|&&e| e < 1.0).count(), 7);
+    // At a spread of 1 the whole volume stays in the home cell, and a
+    // spread outside [1, 10] is refused by name.
+    let c = Coupling::new(dem(one(x), 2e-6), gas(1e-4), cfg(50, VoidFraction::Divided)).unwrap();
+    assert_eq!(
+        c.void_fraction().eps.iter().filter(|&&e| e < 1.0).count(),
+        1
+    );
+    for bad in [0.5, 11.0, f64::NAN] {
+        let mut b = cfg(50, VoidFraction::Divided);
+        b.void_fraction_spread = bad;
+        assert!(matches!(
+            Coupling::new(dem(one(x), 2e-6), gas(1e-4), b),
+            Err(CouplingError::InvalidParameter {
+                name: "void_fraction_spread",
+                ..
+            })
+        ));
+    }
+}
+
 #[test]
 fn the_clamp_counts_what_it_cannot_represent() {
     // 40 particles in one 6 mm cell (more than it can hold: they overlap,
@@ -255,11 +306,12 @@ proptest! {
 
     /// Any particles anywhere in the mesh: the solids volume of the cells
     /// plus what the clamp counted is the particles' volume, to round-off,
-    /// for both methods.
+    /// for both methods and any spread of the divided one.
     #[test]
     fn particle_volume_is_conserved(
         at in proptest::collection::vec((0.0..0.024f64, 0.0..0.024f64, 0.0..0.048f64), 1..60),
         centre in proptest::bool::ANY,
+        spread in 1.0..5.0f64,
     ) {
         let n = at.len();
         let mut p = Particles::new();
@@ -267,7 +319,14 @@ proptest! {
             p.push(Vector3::new(x, y, z), R, 1500.0).unwrap();
         }
         let vf = if centre { VoidFraction::Centre } else { VoidFraction::Divided };
-        let c = Coupling::new(dem(p, 2e-6), gas(1e-4), cfg(50, vf)).unwrap();
+        let mut config = cfg(50, vf);
+        if !centre {
+            // (divided over a sphere of up to 5 radii: 7.5 mm, past the
+            // mesh's walls for particles near them, whose sub-volumes
+            // outside go to the home cell)
+            config.void_fraction_spread = spread;
+        }
+        let c = Coupling::new(dem(p, 2e-6), gas(1e-4), config).unwrap();
         let f = c.void_fraction();
         let m = c.gas.mesh();
         let solid: f64 = m.interior_cells().map(|k| (1.0 - f.eps[k]) * m.cell_volume()).sum();
