@@ -4,8 +4,10 @@
 //! `granflow-drag` (the paper's Eq. 1 and 3):
 //!
 //! - [`void_fraction`]: particle volume to the gas fraction of each cell,
-//!   by particle centre or divided among the cells a particle covers, with a
-//!   lower clamp whose excess volume is counted, never lost silently;
+//!   by particle centre or divided among the cells a particle covers (over
+//!   its own sphere, or one `void_fraction_spread` times larger for
+//!   coarse-grained parcels), with a lower clamp whose excess volume is
+//!   counted, never lost silently;
 //! - [`Coupling`]: one gas step per `interval` DEM steps; every DEM step the
 //!   drag `V k (u_g - v)` and the pressure force `-V grad p` (Model A; Model
 //!   B: the drag over eps and the buoyancy `-V rho_g g`) from the frozen gas
