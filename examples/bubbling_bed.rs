@@ -133,6 +133,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         drag_update,
         implicit_drag: false,
         coarse_grain: 1.0,
+        void_fraction_spread: 1.0,
     };
     let mut c = Coupling::new(dem, gas, cfg)?;
     let weight = n as f64 * vp * (rho_p - gcfg.density) * 9.81 / (w * w);

@@ -340,17 +340,29 @@ pub struct VoidFractionField {
 /// them, and each particle's redistributed fraction.
 type Block = (Vec<(u32, f64)>, Vec<u32>, Vec<f64>);
 
+/// How particle volume becomes gas fraction: the method, the divided
+/// rule's sphere in particle radii, and the lower clamp.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rule {
+    pub method: VoidFraction,
+    pub spread: f64,
+    pub eps_min: f64,
+}
+
 /// Weights of every particle (flat, with offsets) and the field.
 pub(crate) fn compute(
-    method: VoidFraction,
+    rule: Rule,
     mesh: &Mesh,
     positions: &[Vector3<f64>],
     radii: &[f64],
-    spread: f64,
-    eps_min: f64,
     weights: &mut Vec<(u32, f64)>,
     offsets: &mut Vec<u32>,
 ) -> Result<VoidFractionField, CouplingError> {
+    let Rule {
+        method,
+        spread,
+        eps_min,
+    } = rule;
     weights.clear();
     offsets.clear();
     offsets.push(0);

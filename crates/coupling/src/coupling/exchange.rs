@@ -18,12 +18,10 @@ impl Coupling {
         let p = &self.dem.particles;
         let tv = Instant::now();
         self.field = compute(
-            cfg.void_fraction,
+            cfg.void_rule(),
             self.gas.mesh(),
             &p.position,
             &p.radius,
-            cfg.void_fraction_spread,
-            cfg.eps_min,
             &mut self.weights,
             &mut self.offsets,
         )?;

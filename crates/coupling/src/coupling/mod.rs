@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 
 use crate::error::CouplingError;
-use crate::void_fraction::{VoidFraction, VoidFractionField, compute};
+use crate::void_fraction::{Rule, VoidFraction, VoidFractionField, compute};
 
 mod exchange;
 
@@ -70,6 +70,17 @@ pub struct CouplingConfig {
     /// cells of a few real diameters is `k^3` times a particle's volume in
     /// its cell, and drops its own cell's gas fraction by as much.
     pub void_fraction_spread: f64,
+}
+
+impl CouplingConfig {
+    /// The void-fraction rule of this configuration.
+    pub(crate) fn void_rule(&self) -> Rule {
+        Rule {
+            method: self.void_fraction,
+            spread: self.void_fraction_spread,
+            eps_min: self.eps_min,
+        }
+    }
 }
 
 /// Wall time spent, by part (s).
@@ -196,12 +207,10 @@ impl Coupling {
         let (mut weights, mut offsets) = (Vec::new(), Vec::new());
         let p = &dem.particles;
         let field = compute(
-            cfg.void_fraction,
+            cfg.void_rule(),
             gas.mesh(),
             &p.position,
             &p.radius,
-            cfg.void_fraction_spread,
-            cfg.eps_min,
             &mut weights,
             &mut offsets,
         )?;
