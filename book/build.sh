@@ -90,6 +90,9 @@ for scene in wurster top_spray wurster_quick top_spray_quick top_spray_hmt; do
 done
 target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs.md"
+python3 runs/window_compare.py book/src/runs/wurster_full.summary.json runs/wurster45k/timeseries.csv.gz \
+  book/src/runs/parts/wurster_stl_timeseries.csv.gz 0.5 1.0 analytic STL > "$tmp/stl.md"
+mv "$tmp/stl.md" "$gen/stl_full_window.md"
 target/release/examples/run_summary_table book/src/runs/parts/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs_parts.md"
 target/release/examples/zones_table \
