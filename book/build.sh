@@ -113,19 +113,22 @@ for run in wurster:wurster45k top_spray:topspray45k; do
     mv "$tmp/coarse.md" "$gen/coarse_${scene}_k$k.md"
   done
 done
-c=book/src/runs/coarse/wurster_k2_e053
-python3 runs/coarse_error.py book/src/runs/wurster_full.summary.json book/src/runs/wurster_full_rtd.csv \
-  runs/wurster45k/timeseries.csv.gz "$c.summary.json" "${c}_rtd.csv" "${c}_timeseries.csv.gz" > "$tmp/coarse.md"
-mv "$tmp/coarse.md" "$gen/coarse_wurster_k2_e053.md"
+for v in e053 spread3; do
+  c=book/src/runs/coarse/wurster_k2_$v
+  python3 runs/coarse_error.py book/src/runs/wurster_full.summary.json book/src/runs/wurster_full_rtd.csv \
+    runs/wurster45k/timeseries.csv.gz "$c.summary.json" "${c}_rtd.csv" "${c}_timeseries.csv.gz" > "$tmp/coarse.md"
+  mv "$tmp/coarse.md" "$gen/coarse_wurster_k2_$v.md"
+done
 f=book/src/runs/coarse/fork_5_5s
 python3 runs/fork_window_table.py book/src/runs/wurster_full.summary.json runs/wurster45k/timeseries.csv.gz \
   "$f/wurster_k2_pass_durations_to_5_5s.csv.gz" 5.5 6.5 \
   "k = 2, spread 1" "$f/wurster_k2_spread1" "k = 2, spread 3" "$f/wurster_k2_spread3" > "$tmp/fork.md"
 mv "$tmp/fork.md" "$gen/coarse_wurster_spread_fork.md"
-target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1 and k = 2" \
+target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1 and 2" \
   "k = 1 (45,000 particles)" book/src/runs/wurster_full_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/wurster_k2_rtd.csv \
-  "k = 2, restitution 0.53" book/src/runs/coarse/wurster_k2_e053_rtd.csv
+  "k = 2, restitution 0.53" book/src/runs/coarse/wurster_k2_e053_rtd.csv \
+  "k = 2, spread 3" book/src/runs/coarse/wurster_k2_spread3_rtd.csv
 target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_top_spray.png" "the paper's top-spray: the RTD at k = 1, 2 and 3" \
   "k = 1 (45,000 particles)" book/src/runs/top_spray_full_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/top_spray_k2_rtd.csv \
