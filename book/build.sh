@@ -129,8 +129,9 @@ target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper
   "k = 2 (5,625 parcels)" book/src/runs/coarse/wurster_k2_rtd.csv \
   "k = 2, restitution 0.53" book/src/runs/coarse/wurster_k2_e053_rtd.csv \
   "k = 2, spread 3" book/src/runs/coarse/wurster_k2_spread3_rtd.csv
-target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_top_spray.png" "the paper's top-spray: the RTD at k = 1, 2 and 3" \
+target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_top_spray.png" "the paper's top-spray: the RTD at k = 1, 1.5, 2 and 3" \
   "k = 1 (45,000 particles)" book/src/runs/top_spray_full_rtd.csv \
+  "k = 1.5 (13,333 parcels)" book/src/runs/coarse/top_spray_k1.5_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/top_spray_k2_rtd.csv \
   "k = 3 (1,667 parcels)" book/src/runs/coarse/top_spray_k3_rtd.csv
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
