@@ -124,8 +124,9 @@ python3 runs/fork_window_table.py book/src/runs/wurster_full.summary.json runs/w
   "$f/wurster_k2_pass_durations_to_5_5s.csv.gz" 5.5 6.5 \
   "k = 2, spread 1" "$f/wurster_k2_spread1" "k = 2, spread 3" "$f/wurster_k2_spread3" > "$tmp/fork.md"
 mv "$tmp/fork.md" "$gen/coarse_wurster_spread_fork.md"
-target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1 and 2" \
+target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_wurster.png" "the paper's Wurster: the RTD at k = 1, 1.5 and 2" \
   "k = 1 (45,000 particles)" book/src/runs/wurster_full_rtd.csv \
+  "k = 1.5 (13,333 parcels)" book/src/runs/coarse/wurster_k1.5_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/wurster_k2_rtd.csv \
   "k = 2, restitution 0.53" book/src/runs/coarse/wurster_k2_e053_rtd.csv \
   "k = 2, spread 3" book/src/runs/coarse/wurster_k2_spread3_rtd.csv
