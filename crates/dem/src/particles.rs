@@ -163,6 +163,12 @@ impl Particles {
         &self.fields[id.0]
     }
 
+    /// The values of the extra column at position `k` of
+    /// [`Particles::field_names`].
+    pub fn column(&self, k: usize) -> &[f64] {
+        &self.fields[k]
+    }
+
     /// The column's values, mutable.
     pub fn values_mut(&mut self, id: FieldId) -> &mut [f64] {
         &mut self.fields[id.0]

@@ -43,6 +43,7 @@ mod forces;
 mod integrate;
 mod lists;
 mod order;
+mod replace;
 mod stepping;
 
 /// What the engine does with a particle that leaves the domain.

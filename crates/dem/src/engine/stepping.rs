@@ -37,7 +37,7 @@ impl Dem {
         };
         let t1 = std::time::Instant::now();
         self.timing.integrate += (t1 - t0).as_secs_f64();
-        if moved || self.pairs.is_empty() && self.stats.steps == 0 {
+        if moved || self.lists_missing() {
             let every = u64::from(self.cfg.sort_every);
             if every > 0 && self.stats.rebuilds.is_multiple_of(every) {
                 self.sort_by_cell();
@@ -52,6 +52,51 @@ impl Dem {
         self.time += self.cfg.dt;
         self.stats.steps += 1;
         Ok(())
+    }
+
+    /// The first half of a step taken by a caller that coordinates the
+    /// list builds of several engines (ranks of one domain, each holding
+    /// part of the particles): the first sweep (half kick, drift, velocity
+    /// prediction) and the bounds check; whether a particle moved more
+    /// than half the skin since the last list build. [`Dem::step`]
+    /// rebuilds the lists then, or while [`Dem::lists_missing`]. The
+    /// caller makes the lists (its own way, or [`Dem::replace_particles`])
+    /// or not, and calls [`Dem::finish_step`]. With the rebuild taken when
+    /// [`Dem::step`] would take it, and no re-sort, it is that step bit for
+    /// bit.
+    /// Particles leaving the domain are an error here whatever
+    /// [`DemConfig::leaving`] says (a removal re-orders the particles,
+    /// which the caller's coordination does not follow).
+    pub fn begin_step(&mut self) -> Result<bool, DemError> {
+        let t0 = std::time::Instant::now();
+        self.last_order = None;
+        let (moved, outside) = self.kick_drift_predict();
+        if outside {
+            self.check_bounds()?;
+        }
+        self.timing.integrate += t0.elapsed().as_secs_f64();
+        Ok(moved)
+    }
+
+    /// Whether no pair has been listed and no step taken (the first step
+    /// then builds the lists, whatever moved).
+    pub fn lists_missing(&self) -> bool {
+        self.pairs.is_empty() && self.stats.steps == 0
+    }
+
+    /// The second half of a step begun with [`Dem::begin_step`]: the pair
+    /// and wall lists rebuilt at the present positions if `rebuild` (the
+    /// histories carried over by pair; never a memory re-sort), then the
+    /// forces and the second half kick.
+    pub fn finish_step(&mut self, rebuild: bool) {
+        if rebuild {
+            let t1 = std::time::Instant::now();
+            self.rebuild();
+            self.timing.lists += t1.elapsed().as_secs_f64();
+        }
+        self.evaluate_forces(true);
+        self.time += self.cfg.dt;
+        self.stats.steps += 1;
     }
 
     /// Run `n` steps. The loop runs on a worker of the current rayon pool,

@@ -1,0 +1,158 @@
+//! The decomposed DEM against the one engine: a dense random bed of
+//! spheres thrown about in a box of six walls, with gravity, so that
+//! particles collide, cross the slab cuts (migrating with their
+//! histories), touch the walls and are re-sorted in memory; its state hash
+//! after the run on 1, 2, 3 and 4 ranks (threads of this process) must be
+//! the one engine's: the same bits, not a tolerance.
+
+use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
+use granflow_dem::fill::{Rng, random_fill};
+use granflow_dem::{Dem, DemConfig, Particles};
+use granflow_parallel::{RankDem, ThreadRanks, Transport, dem_hash};
+use granflow_walls::{Primitive, Wall, WallSet};
+use nalgebra::Vector3;
+
+const SIDE: f64 = 0.03;
+const HEIGHT: f64 = 0.06;
+
+fn walls() -> WallSet {
+    let mut walls = WallSet::new();
+    for (point, normal) in [
+        (Vector3::zeros(), Vector3::z()),
+        (Vector3::new(0.0, 0.0, HEIGHT), -Vector3::z()),
+        (Vector3::zeros(), Vector3::x()),
+        (Vector3::new(SIDE, 0.0, 0.0), -Vector3::x()),
+        (Vector3::zeros(), Vector3::y()),
+        (Vector3::new(0.0, SIDE, 0.0), -Vector3::y()),
+    ] {
+        walls.push(Wall::primitive(Primitive::Plane { point, normal }).unwrap());
+    }
+    walls
+}
+
+/// 900 spheres of 1.2-1.8 mm radius at random in the box (a quarter of it
+/// solid), each thrown at up to 1.5 m/s, spinning.
+fn bed() -> Particles {
+    let mut p = Particles::new();
+    random_fill(
+        &mut p,
+        &walls(),
+        Vector3::repeat(0.0),
+        Vector3::new(SIDE, SIDE, HEIGHT),
+        900,
+        |rng| rng.range(1.2e-3, 1.8e-3),
+        1500.0,
+        1e-5,
+        7,
+    )
+    .unwrap();
+    let mut rng = Rng::new(11);
+    for i in 0..p.len() {
+        p.velocity[i] = Vector3::new(
+            rng.range(-1.5, 1.5),
+            rng.range(-1.5, 1.5),
+            rng.range(-1.5, 1.5),
+        );
+        p.omega[i] = Vector3::new(rng.range(-50.0, 50.0), 0.0, rng.range(-50.0, 50.0));
+    }
+    p
+}
+
+fn config() -> DemConfig {
+    let material = granflow_contact::paper::material();
+    let mut cfg = DemConfig::new(
+        2e-6,
+        4e-4,
+        Vector3::repeat(-0.002),
+        Vector3::new(SIDE, SIDE, HEIGHT) + Vector3::repeat(0.002),
+        material,
+    );
+    cfg.gravity = Vector3::new(0.0, 0.0, -9.81);
+    cfg.wall = WallMaterial::Elastic(material);
+    // Re-sorted every third build, to cross many re-sorts in a short run.
+    cfg.sort_every = 3;
+    cfg
+}
+
+fn model() -> ContactModel {
+    ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.3)).unwrap()
+}
+
+const STEPS: usize = 3000;
+
+#[test]
+fn any_number_of_ranks_gives_the_one_engines_bits() {
+    let mut one = Dem::new(bed(), walls(), model(), config()).unwrap();
+    one.run(STEPS).unwrap();
+    let want = dem_hash(&one);
+    assert!(
+        one.stats().sorts >= 4,
+        "re-sorts crossed: {}",
+        one.stats().sorts
+    );
+    assert!(
+        one.stats().contacts > 20,
+        "contacts: {}",
+        one.stats().contacts
+    );
+    for ranks in 1..=4 {
+        let got = ThreadRanks::run(ranks, |t| {
+            let mut r = RankDem::new(t, bed(), walls(), model(), config(), None).unwrap();
+            r.run(STEPS).unwrap();
+            let loads = r.loads();
+            (r.state_hash(), loads, r.traffic())
+        });
+        let (hash, loads, _) = &got[0];
+        assert_eq!(
+            *hash, want,
+            "{ranks} ranks: {hash:016x} against the one engine's {want:016x}"
+        );
+        assert_eq!(loads.iter().map(|l| l.owned).sum::<usize>(), 900);
+        if ranks > 1 {
+            // Every rank owned particles and moved some: the test crossed
+            // the cuts.
+            assert!(
+                loads.iter().all(|l| l.owned > 0 && l.ghosts > 0),
+                "{loads:?}"
+            );
+            assert!(
+                got.iter()
+                    .all(|g| g.2.build_bytes > 0 && g.2.step_bytes > 0)
+            );
+        }
+    }
+}
+
+#[test]
+fn a_failing_rank_stops_every_rank_with_its_error() {
+    // One particle thrown out of the domain: the rank owning it reports
+    // the engine's error, the others which rank failed.
+    let mut p = bed();
+    p.velocity[0] = Vector3::new(0.0, 0.0, -2000.0);
+    let errors = ThreadRanks::run(2, |t| {
+        let rank = t.rank();
+        let mut r = RankDem::new(t, p.clone(), walls(), model(), config(), None).unwrap();
+        (rank, r.run(50).unwrap_err().to_string())
+    });
+    assert!(
+        errors
+            .iter()
+            .any(|(_, e)| e.contains("rank") && e.contains("failed")),
+        "{errors:?}"
+    );
+    assert!(
+        errors.iter().any(|(_, e)| !e.contains("failed")),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn too_many_ranks_for_the_halo_are_refused_with_the_figures() {
+    let e = ThreadRanks::run(30, |t| {
+        RankDem::new(t, bed(), walls(), model(), config(), None)
+            .err()
+            .map(|e| e.to_string())
+    });
+    let msg = e[0].as_ref().expect("refused");
+    assert!(msg.contains("30 ranks") && msg.contains("halo"), "{msg}");
+}
