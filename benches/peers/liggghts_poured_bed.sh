@@ -18,7 +18,9 @@
 # y where the particles are (LIGGGHTS's own choice cuts the longest side,
 # z, and leaves the upper rank with no atoms); its atoms per rank are
 # printed so that an idle rank shows. granflow on two cores is two rayon
-# threads.
+# threads, and also two MPI ranks of one thread each (granflow-parallel's
+# `granflow-ranks-bed`, its slabs balanced by particles; its particles and
+# ghosts per rank printed); on one core, one rank.
 # Prints, for ROUNDS rounds interleaved: particle-steps per second of both,
 # the ratio granflow / LIGGGHTS, and a bound: granflow on the same bed
 # without friction, which no change to the tangential law's arithmetic can
@@ -34,6 +36,10 @@ steps=${3:-5000}
 rounds=${4:-3}
 command -v liggghts >/dev/null || { echo "liggghts not installed (apt-get install liggghts)"; exit 1; }
 gf_bin=$(bash benches/bench_bin.sh dem_poured_bed_timing)
+bash scripts/install_mpi.sh
+cargo build --release -q -p granflow-parallel --features mpi --bin granflow-ranks-bed
+gr_bin=target/release/granflow-ranks-bed
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 beds=target/peer-beds
 mkdir -p "$beds"
 bed="$beds/bed_${n}_${side}.txt"
@@ -146,6 +152,10 @@ for r in $(seq 1 "$rounds"); do
     read -r lig natoms lt per_rank < <(rate_l "$p")
     gf_line=$(RAYON_NUM_THREADS=$p "$gf_bin" "$bed" "$side" "$steps")
     gf=$(rate_g "$gf_line")
+    gr_out=$(RAYON_NUM_THREADS=1 mpirun --oversubscribe --bind-to none -np "$p" "$gr_bin" --bed "$bed" --side "$side" --steps "$steps")
+    gr=$(rate_g "$(echo "$gr_out" | head -n 1)")
+    gr_ranks=$(echo "$gr_out" | awk '/^rank / {printf "%s%s", s, $4; s="/"}')
+    echo "round $r cores $p: granflow on $p ranks: $gr_out"
     echo "round $r cores $p: LIGGGHTS $natoms atoms, atoms per rank max/min $per_rank, ${lt}s -> $lig particle-steps/s ($(python3 -c "print(f'{$lig/$p:.3e}')") per core)"
     echo "round $r cores $p: $gf_line"
     # The bound: the same bed without friction (no tangential spring,
@@ -157,12 +167,12 @@ for r in $(seq 1 "$rounds"); do
     b_line=$(RAYON_NUM_THREADS=$p "$gf_bin" "$bed" "$side" "$bsteps" frictionless)
     b=$(rate_g "$b_line")
     echo "round $r cores $p: bound, $b_line"
-    line="| $n | $r | $p | $per_rank | $lig | $gf | $(ratio "$gf" "$lig") | $(ratio "$b" "$lig") |"
+    line="| $n | $r | $p | $per_rank | $lig | $gf | $(ratio "$gf" "$lig") | $(ratio "$b" "$lig") | $gr_ranks | $gr | $(ratio "$gr" "$lig") |"
     echo "round $r cores $p: ratio granflow / LIGGGHTS = $(ratio "$gf" "$lig"), bound (no friction) / LIGGGHTS = $(ratio "$b" "$lig")"
     summary+=("$line")
   done
 done
 echo
-echo "| particles | round | cores | LIGGGHTS atoms per rank (max/min) | LIGGGHTS particle-steps/s | granflow particle-steps/s | granflow / LIGGGHTS | bound / LIGGGHTS |"
-echo "|---:|---:|---:|---|---:|---:|---:|---:|"
+echo "| particles | round | cores | LIGGGHTS atoms per rank (max/min) | LIGGGHTS particle-steps/s | granflow threads particle-steps/s | granflow threads / LIGGGHTS | bound / LIGGGHTS | granflow particles per rank | granflow ranks particle-steps/s | granflow ranks / LIGGGHTS |"
+echo "|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|"
 printf '%s\n' "${summary[@]}"

@@ -41,6 +41,7 @@ mod hash;
 #[cfg(feature = "mpi")]
 mod mpi_transport;
 mod rank_dem;
+mod rank_state;
 mod slabs;
 mod transport;
 mod wire;

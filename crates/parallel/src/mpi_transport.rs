@@ -18,7 +18,8 @@ pub struct MpiTransport {
 }
 
 impl MpiTransport {
-    /// Initialise MPI (once per process; `None` if it was already).
+    /// Initialise MPI (once per process, from the thread that then calls
+    /// the collectives; `None` if it was initialised already).
     pub fn init() -> Option<Self> {
         let universe = mpi::initialize()?;
         let world = universe.world();

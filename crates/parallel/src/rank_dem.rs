@@ -41,12 +41,12 @@ pub struct RankLoad {
 
 /// A rank's engine.
 pub struct RankDem<T: Transport> {
-    comm: T,
-    dem: Dem,
+    pub(crate) comm: T,
+    pub(crate) dem: Dem,
     /// Per local particle: its place in the one engine's memory order.
-    key: Vec<u64>,
+    pub(crate) key: Vec<u64>,
     /// Per local particle: the rank owning it.
-    owner: Vec<u32>,
+    pub(crate) owner: Vec<u32>,
     /// Per rank: the local particles owned here that are ghosts there, and
     /// the local ghosts owned there, both in memory order.
     send: Vec<Vec<u32>>,
@@ -55,9 +55,21 @@ pub struct RankDem<T: Transport> {
     halo: f64,
     sort_grid: CellGrid,
     sort_every: u64,
-    rebuilds: u64,
-    next_id: u64,
+    /// The one engine's list builds and re-sorts so far.
+    pub(crate) rebuilds: u64,
+    pub(crate) sorts: u64,
+    pub(crate) next_id: u64,
     traffic: Traffic,
+}
+
+/// Where a run's particles go at its start: the slabs, and this rank's
+/// particles (the indices of the whole set, ascending) with their owners.
+pub(crate) struct Layout {
+    slabs: Slabs,
+    halo: f64,
+    sort_grid: CellGrid,
+    pub(crate) order: Vec<usize>,
+    pub(crate) owner: Vec<u32>,
 }
 
 /// A particle arriving at a list build: its place, its owner and its
@@ -107,6 +119,25 @@ impl<T: Transport> RankDem<T> {
         cfg: DemConfig,
         axis: Option<usize>,
     ) -> Result<Self, ParallelError> {
+        let layout = Self::layout(&comm, &particles, &cfg, axis)?;
+        let next_id = particles.next_id();
+        let mut local = particles;
+        local.gather(&layout.order);
+        let dem = Dem::new(local, walls, model, cfg)?;
+        let mut rank = Self::assemble(comm, dem, layout, &cfg, next_id);
+        // The constructor's forces of a ghost lack its pairs beyond this
+        // rank's set: its owner's replace them.
+        rank.update_ghosts();
+        Ok(rank)
+    }
+
+    /// The slabs for the whole set of `particles` and this rank's share.
+    pub(crate) fn layout(
+        comm: &T,
+        particles: &Particles,
+        cfg: &DemConfig,
+        axis: Option<usize>,
+    ) -> Result<Layout, ParallelError> {
         if cfg.leaving == Leaving::Remove {
             return Err(ParallelError::Unsupported {
                 what: "leaving = Remove (an outlet)",
@@ -157,33 +188,43 @@ impl<T: Transport> RankDem<T> {
                 owner.push(o as u32);
             }
         }
-        let key = order.iter().map(|&i| i as u64).collect();
-        let next_id = particles.next_id();
-        let mut local = particles;
-        local.gather(&order);
-        let dem = Dem::new(local, walls, model, cfg)?;
+        Ok(Layout {
+            slabs,
+            halo,
+            sort_grid,
+            order,
+            owner,
+        })
+    }
+
+    /// The rank over its engine, at the one engine's first list build.
+    pub(crate) fn assemble(
+        comm: T,
+        dem: Dem,
+        layout: Layout,
+        cfg: &DemConfig,
+        next_id: u64,
+    ) -> Self {
         let size = comm.size();
         let mut rank = Self {
             comm,
             dem,
-            key,
-            owner,
+            key: layout.order.iter().map(|&i| i as u64).collect(),
+            owner: layout.owner,
             send: vec![Vec::new(); size],
             recv: vec![Vec::new(); size],
-            slabs,
-            halo,
-            sort_grid,
+            slabs: layout.slabs,
+            halo: layout.halo,
+            sort_grid: layout.sort_grid,
             sort_every: u64::from(cfg.sort_every),
             // The engine's constructor built the lists once.
             rebuilds: 1,
+            sorts: 0,
             next_id,
             traffic: Traffic::default(),
         };
-        // The constructor's forces of a ghost lack its pairs beyond this
-        // rank's set: its owner's replace them.
         rank.make_exchange_lists();
-        rank.update_ghosts();
-        Ok(rank)
+        rank
     }
 
     /// One step, as the one engine's [`Dem::step`]: collective.
@@ -217,7 +258,11 @@ impl<T: Transport> RankDem<T> {
         Ok(())
     }
 
-    /// Run `n` steps.
+    /// Run `n` steps. (A program whose ranks are processes makes its
+    /// main thread a worker of its rayon pool, as `granflow-ranks-bed`
+    /// does, so that the parallel loops of a step do not hand their work
+    /// over from another thread, which [`Dem::run`] avoids by running on a
+    /// worker.)
     pub fn run(&mut self, n: usize) -> Result<(), ParallelError> {
         for _ in 0..n {
             self.step()?;
@@ -433,6 +478,7 @@ impl<T: Transport> RankDem<T> {
                 }
             }
             all.sort_unstable();
+            self.sorts += 1;
             for (&i, ck) in owned.iter().zip(&mine) {
                 key[i] = all
                     .binary_search(ck)
@@ -648,7 +694,10 @@ impl<T: Transport> RankDem<T> {
                 known.get(&(b, a)).map(ContactHistory::swapped)
             }
         };
-        self.dem.replace_particles(np, walls, &lookup)?;
+        let owner = &self.owner;
+        let me32 = me as u32;
+        let keep = |i: usize, j: usize| owner[i] == me32 || owner[j] == me32;
+        self.dem.replace_particles(np, walls, &lookup, &keep)?;
         self.make_exchange_lists();
         self.rebuilds += 1;
         Ok(())

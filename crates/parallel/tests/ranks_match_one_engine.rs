@@ -156,3 +156,60 @@ fn too_many_ranks_for_the_halo_are_refused_with_the_figures() {
     let msg = e[0].as_ref().expect("refused");
     assert!(msg.contains("30 ranks") && msg.contains("halo"), "{msg}");
 }
+
+#[test]
+fn a_state_written_on_three_ranks_continues_on_two_and_on_one_engine() {
+    let half = STEPS / 2;
+    let mut one = Dem::new(bed(), walls(), model(), config()).unwrap();
+    one.run(half).unwrap();
+    let at_half = one.state();
+    one.run(STEPS - half).unwrap();
+    let want = dem_hash(&one);
+    // Written on three ranks: the one engine's state at that step.
+    let states = ThreadRanks::run(3, |t| {
+        let mut r = RankDem::new(t, bed(), walls(), model(), config(), None).unwrap();
+        r.run(half).unwrap();
+        r.gather_state()
+    });
+    let s = &states[0];
+    assert_eq!(s.pairs, at_half.pairs);
+    let bits = |v: &[Vector3<f64>]| {
+        v.iter()
+            .flat_map(|x| x.iter().map(|c| c.to_bits()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        bits(&s.particles.position),
+        bits(&at_half.particles.position)
+    );
+    assert_eq!(bits(&s.particles.force), bits(&at_half.particles.force));
+    assert_eq!(
+        bits(&s.positions_at_build),
+        bits(&at_half.positions_at_build)
+    );
+    assert_eq!(s.particles.id, at_half.particles.id);
+    assert_eq!(s.histories, at_half.histories);
+    assert_eq!(s.wall_histories, at_half.wall_histories);
+    assert_eq!(
+        (s.stats.rebuilds, s.stats.sorts, s.stats.steps),
+        (
+            at_half.stats.rebuilds,
+            at_half.stats.sorts,
+            at_half.stats.steps
+        )
+    );
+    // Read on two ranks, and on the one engine.
+    let on_two = ThreadRanks::run(2, |t| {
+        let mut r = RankDem::from_state(t, s.clone(), walls(), model(), config(), None).unwrap();
+        r.run(STEPS - half).unwrap();
+        r.state_hash()
+    });
+    assert_eq!(
+        on_two[0], want,
+        "3 ranks, then 2: {:016x} against {want:016x}",
+        on_two[0]
+    );
+    let mut again = Dem::from_state(s.clone(), walls(), model(), config()).unwrap();
+    again.run(STEPS - half).unwrap();
+    assert_eq!(dem_hash(&again), want);
+}

@@ -12,7 +12,10 @@ impl Dem {
     /// (sorted, `i < j`), each pair's history from `history(id_i, id_j)`
     /// (seen from the particle of id `id_i`; `None` for a new pair), every
     /// wall list, the build positions, and the velocities predicted from
-    /// the state's own velocities and forces. It counts as a list build.
+    /// the state's own velocities and forces. Only the pairs for which
+    /// `keep_pair(i, j)` holds are listed (a rank drops those between two
+    /// of its ghosts, whose forces it never uses). It counts as a list
+    /// build.
     ///
     /// Inside a step (between [`Dem::begin_step`] and
     /// [`Dem::finish_step`]), the particles' velocities and forces are
@@ -22,6 +25,7 @@ impl Dem {
         particles: Particles,
         wall_histories: Vec<WallHist>,
         history: &dyn Fn(u64, u64) -> Option<ContactHistory>,
+        keep_pair: &dyn Fn(usize, usize) -> bool,
     ) -> Result<(), DemError> {
         let n = particles.len();
         if wall_histories.len() != n {
@@ -39,7 +43,8 @@ impl Dem {
             .resize(n, (Vector3::zeros(), Vector3::zeros()));
         self.wall_lists_stale = true;
         let p = &self.particles;
-        let pairs = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
+        let mut pairs = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
+        pairs.retain(|&(i, j)| keep_pair(i as usize, j as usize));
         let hist = pairs
             .iter()
             .map(|&(i, j)| history(p.id[i as usize], p.id[j as usize]).unwrap_or_default())
@@ -62,6 +67,12 @@ impl Dem {
     /// particle.
     pub fn histories(&self) -> &[ContactHistory] {
         &self.hist
+    }
+
+    /// Where each particle was at the last list build (the rebuild
+    /// criterion's origin).
+    pub fn positions_at_build(&self) -> &[Vector3<f64>] {
+        &self.x_build
     }
 
     /// The wall-contact histories, per particle.

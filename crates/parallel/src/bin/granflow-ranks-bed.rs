@@ -127,6 +127,11 @@ fn arg<T: std::str::FromStr>(args: &[String], name: &str) -> Result<Option<T>, S
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let comm = MpiTransport::init().ok_or("MPI was initialised already")?;
+    // The main thread a worker of the pool: a step's parallel loops then
+    // run from a worker, not handed over from outside the pool.
+    rayon::ThreadPoolBuilder::new()
+        .use_current_thread()
+        .build_global()?;
     let steps: usize = arg(&args, "--steps")?.unwrap_or(2000);
     let axis: Option<usize> = arg(&args, "--axis")?;
     let check = args.iter().any(|a| a == "--check");
