@@ -17,14 +17,17 @@ use crate::slabs::{BINS, Slabs};
 use crate::transport::Transport;
 use crate::wire::{Reader, Writer};
 
-/// Bytes and messages this rank has sent (messages that were not empty).
+/// Bytes and messages this rank has sent: the exchanges' messages that
+/// were not empty, and every all-gather's (one message to each other
+/// rank).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Traffic {
     /// Bytes sent at list builds (migration, ghosts, keys, histograms).
     pub build_bytes: u64,
     /// Messages sent at list builds.
     pub build_messages: u64,
-    /// Bytes sent in the ghosts' update after each step.
+    /// Bytes sent in each step's list criterion (a byte to each rank) and
+    /// the ghosts' update after it.
     pub step_bytes: u64,
     /// Messages sent in the ghosts' update.
     pub step_messages: u64,
@@ -235,6 +238,9 @@ impl<T: Transport> RankDem<T> {
             Err(_) => FAILED,
             Ok(moved) => u8::from(*moved) * MOVED + u8::from(missing) * MISSING,
         };
+        let others = self.comm.size() as u64 - 1;
+        self.traffic.step_bytes += others;
+        self.traffic.step_messages += others;
         let flags: Vec<u8> = self
             .comm
             .all_gather(vec![flag])
@@ -453,6 +459,9 @@ impl<T: Transport> RankDem<T> {
         for &i in &owned {
             counts[Slabs::bin(cfg.lo[axis], cfg.hi[axis], p.position[i][axis])] += 1;
         }
+        let others = size as u64 - 1;
+        self.traffic.build_bytes += 8 * BINS as u64 * others;
+        self.traffic.build_messages += others;
         self.comm.sum_u64(&mut counts);
         let slabs = Slabs::balanced(&counts, axis, &cfg.lo, &cfg.hi, size, self.halo)?;
         // The one engine re-sorts its memory by cell (stably) every
@@ -469,7 +478,8 @@ impl<T: Transport> RankDem<T> {
                 w.u64(c);
                 w.u64(k);
             });
-            self.traffic.build_bytes += (w.0.len() * (size - 1)) as u64;
+            self.traffic.build_bytes += w.0.len() as u64 * others;
+            self.traffic.build_messages += others;
             let mut all = Vec::with_capacity(self.next_id as usize);
             for m in self.comm.all_gather(w.0) {
                 let mut r = Reader::new(&m);

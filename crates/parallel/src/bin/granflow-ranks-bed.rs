@@ -163,7 +163,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
         for (k, (l, t)) in loads.iter().zip(&traffic).enumerate() {
             println!(
-                "rank {k} particles {} ghosts {} sent per step: {:.0} bytes in {:.2} messages (ghost update), {:.0} bytes in {:.3} messages (list builds)",
+                "rank {k} particles {} ghosts {} sent per step: {:.0} bytes in {:.2} messages (each step: the list criterion and the ghosts' update), {:.0} bytes in {:.3} messages (list builds)",
                 l.owned,
                 l.ghosts,
                 t.step_bytes as f64 / (warm + steps) as f64,
