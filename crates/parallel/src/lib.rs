@@ -42,6 +42,7 @@ mod hash;
 mod mpi_transport;
 mod rank_dem;
 mod rank_state;
+mod report;
 mod slabs;
 mod transport;
 mod wire;
@@ -49,7 +50,8 @@ mod wire;
 pub use hash::{ParticleBits, dem_hash, state_hash};
 #[cfg(feature = "mpi")]
 pub use mpi_transport::MpiTransport;
-pub use rank_dem::{RankDem, RankLoad, Traffic};
+pub use rank_dem::{RankDem, RankLoad, RankTiming, Traffic};
+pub use report::report;
 pub use slabs::{BINS, Slabs};
 pub use transport::{ThreadRanks, ThreadTransport, Transport};
 

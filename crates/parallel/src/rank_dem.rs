@@ -33,6 +33,24 @@ pub struct Traffic {
     pub step_messages: u64,
 }
 
+/// Wall time of a rank by part (s), summed over its steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RankTiming {
+    /// The engine's own passes (both halves of each step).
+    pub engine: f64,
+    /// The list criterion's all-gather (waiting for the slowest rank
+    /// included).
+    pub criterion: f64,
+    /// The list builds: slabs, keys, migration, the new particle set
+    /// (the engine's new lists apart).
+    pub builds: f64,
+    /// The engine's new lists at the builds: pairs with their histories,
+    /// wall candidates.
+    pub lists: f64,
+    /// The ghosts' update.
+    pub ghosts: f64,
+}
+
 /// What a rank holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RankLoad {
@@ -63,6 +81,7 @@ pub struct RankDem<T: Transport> {
     pub(crate) sorts: u64,
     pub(crate) next_id: u64,
     traffic: Traffic,
+    timing: RankTiming,
 }
 
 /// Where a run's particles go at its start: the slabs, and this rank's
@@ -225,6 +244,7 @@ impl<T: Transport> RankDem<T> {
             sorts: 0,
             next_id,
             traffic: Traffic::default(),
+            timing: RankTiming::default(),
         };
         rank.make_exchange_lists();
         rank
@@ -232,8 +252,10 @@ impl<T: Transport> RankDem<T> {
 
     /// One step, as the one engine's [`Dem::step`]: collective.
     pub fn step(&mut self) -> Result<(), ParallelError> {
+        let t0 = std::time::Instant::now();
         let missing = self.dem.lists_missing();
         let begun = self.dem.begin_step();
+        let t1 = std::time::Instant::now();
         let flag = match &begun {
             Err(_) => FAILED,
             Ok(moved) => u8::from(*moved) * MOVED + u8::from(missing) * MISSING,
@@ -256,11 +278,20 @@ impl<T: Transport> RankDem<T> {
         // The one engine's criterion over all particles: one moved, or no
         // pair is listed anywhere yet (every pair is on its owner's rank).
         let moved = flags.iter().any(|f| f & MOVED != 0);
+        let t2 = std::time::Instant::now();
+        let lists_before = self.timing.lists;
         if moved || flags.iter().all(|f| f & MISSING != 0) {
             self.redistribute()?;
         }
+        let t3 = std::time::Instant::now();
         self.dem.finish_step(false);
+        let t4 = std::time::Instant::now();
         self.update_ghosts();
+        let tm = &mut self.timing;
+        tm.engine += (t1 - t0 + (t4 - t3)).as_secs_f64();
+        tm.criterion += (t2 - t1).as_secs_f64();
+        tm.builds += (t3 - t2).as_secs_f64() - (tm.lists - lists_before);
+        tm.ghosts += t4.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -281,6 +312,11 @@ impl<T: Transport> RankDem<T> {
         &self.dem
     }
 
+    /// This rank.
+    pub fn rank(&self) -> usize {
+        self.comm.rank()
+    }
+
     /// The present slabs.
     pub fn slabs(&self) -> &Slabs {
         &self.slabs
@@ -289,6 +325,34 @@ impl<T: Transport> RankDem<T> {
     /// What this rank has sent so far.
     pub fn traffic(&self) -> Traffic {
         self.traffic
+    }
+
+    /// This rank's wall time by part.
+    pub fn timing(&self) -> RankTiming {
+        self.timing
+    }
+
+    /// Every rank's [`RankTiming`], by rank (collective).
+    pub fn timing_all(&self) -> Vec<RankTiming> {
+        let t = self.timing;
+        let mut w = Writer::default();
+        for v in [t.engine, t.criterion, t.builds, t.lists, t.ghosts] {
+            w.f64(v);
+        }
+        self.comm
+            .all_gather(w.0)
+            .iter()
+            .map(|m| {
+                let mut r = Reader::new(m);
+                RankTiming {
+                    engine: r.f64(),
+                    criterion: r.f64(),
+                    builds: r.f64(),
+                    lists: r.f64(),
+                    ghosts: r.f64(),
+                }
+            })
+            .collect()
     }
 
     /// Every rank's [`Traffic`], by rank (collective).
@@ -468,7 +532,8 @@ impl<T: Transport> RankDem<T> {
         // `sort_every` builds: each owned particle's new key is its place
         // among all particles by (cell, key).
         let mut key = self.key.clone();
-        if self.sort_every > 0 && self.rebuilds.is_multiple_of(self.sort_every) {
+        let sorted = self.sort_every > 0 && self.rebuilds.is_multiple_of(self.sort_every);
+        if sorted {
             let mine: Vec<(u64, u64)> = owned
                 .iter()
                 .map(|&i| (self.sort_grid.cell_of(&p.position[i]) as u64, key[i]))
@@ -617,9 +682,20 @@ impl<T: Transport> RankDem<T> {
                 ((b, a), h.swapped())
             }
         };
+        // (Without a re-sort the engine carries the pairs between two
+        // particles kept here itself: only the others are looked up.)
+        let mut kept_here = vec![false; n];
+        if !sorted {
+            for a in &arrivals {
+                if let From::Local(i) = a.from {
+                    kept_here[i] = true;
+                }
+            }
+        }
         for (&(i, j), h) in self.dem.pairs().iter().zip(self.dem.histories()) {
             let (i, j) = (i as usize, j as usize);
-            if self.owner[i] as usize == me || self.owner[j] as usize == me {
+            let mine = self.owner[i] as usize == me || self.owner[j] as usize == me;
+            if mine && !(kept_here[i] && kept_here[j]) {
                 let (k, h) = by_ids(p.id[i], p.id[j], *h);
                 known.insert(k, h);
             }
@@ -707,7 +783,20 @@ impl<T: Transport> RankDem<T> {
         let owner = &self.owner;
         let me32 = me as u32;
         let keep = |i: usize, j: usize| owner[i] == me32 || owner[j] == me32;
-        self.dem.replace_particles(np, walls, &lookup, &keep)?;
+        let t = std::time::Instant::now();
+        // Where no re-sort moved them, the particles kept here are in
+        // their old order: the engine keeps their wall lists.
+        let previous: Vec<Option<u32>> = arrivals
+            .iter()
+            .map(|a| match a.from {
+                From::Local(i) => Some(i as u32),
+                From::Remote(_) => None,
+            })
+            .collect();
+        let previous = (!sorted).then_some(previous.as_slice());
+        self.dem
+            .replace_particles(np, walls, &lookup, &keep, previous)?;
+        self.timing.lists += t.elapsed().as_secs_f64();
         self.make_exchange_lists();
         self.rebuilds += 1;
         Ok(())

@@ -15,7 +15,7 @@ use granflow_contact::{
 };
 use granflow_dem::fill::{Rng, random_fill};
 use granflow_dem::{Dem, DemConfig, Particles};
-use granflow_parallel::{MpiTransport, RankDem, Transport, dem_hash};
+use granflow_parallel::{MpiTransport, RankDem, Transport, dem_hash, report};
 use granflow_walls::{Primitive, Wall, WallSet};
 use nalgebra::Vector3;
 
@@ -151,27 +151,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     r.run(steps)?;
     let s = t.elapsed().as_secs_f64();
     let hash = r.state_hash();
-    let loads = r.loads();
-    let traffic = r.traffic_all();
-    if rank == 0 {
-        println!(
-            "ranks {size} threads {} particles {n} steps {} seconds {s:.3} particle_steps_per_s {:.4e} state_fnv {hash:016x} slabs {:?}",
-            rayon::current_num_threads(),
-            steps,
-            (n * steps) as f64 / s,
-            r.slabs().cuts(),
-        );
-        for (k, (l, t)) in loads.iter().zip(&traffic).enumerate() {
-            println!(
-                "rank {k} particles {} ghosts {} sent per step: {:.0} bytes in {:.2} messages (each step: the list criterion and the ghosts' update), {:.0} bytes in {:.3} messages (list builds)",
-                l.owned,
-                l.ghosts,
-                t.step_bytes as f64 / (warm + steps) as f64,
-                t.step_messages as f64 / (warm + steps) as f64,
-                t.build_bytes as f64 / (warm + steps) as f64,
-                t.build_messages as f64 / (warm + steps) as f64,
-            );
-        }
+    if let Some(lines) = report(&r, n, steps, s, warm + steps) {
+        println!("{lines}");
     }
     if check && rank == 0 {
         let (p, walls, model, cfg) = setup()?;
