@@ -51,12 +51,30 @@ impl Transport for MpiTransport {
     }
 
     fn exchange(&self, out: Vec<Vec<u8>>) -> Vec<Vec<u8>> {
+        let send_counts: Vec<Count> = out.iter().map(|m| m.len() as Count).collect();
+        let mut recv_counts = vec![0 as Count; self.size()];
+        self.world
+            .all_to_all_into(&send_counts[..], &mut recv_counts[..]);
+        self.exchange_counted(out, recv_counts)
+    }
+
+    fn exchange_sized(&self, out: Vec<Vec<u8>>, lengths: &[usize]) -> Vec<Vec<u8>> {
+        self.exchange_counted(out, lengths.iter().map(|&l| l as Count).collect())
+    }
+
+    fn all_gather_byte(&self, mine: u8) -> Vec<u8> {
+        let mut all = vec![0u8; self.size()];
+        self.world.all_gather_into(&mine, &mut all[..]);
+        all
+    }
+}
+
+impl MpiTransport {
+    /// The all-to-all of `out` with the receive counts known.
+    fn exchange_counted(&self, out: Vec<Vec<u8>>, recv_counts: Vec<Count>) -> Vec<Vec<u8>> {
         let n = self.size();
         assert_eq!(out.len(), n, "one message per rank");
         let send_counts: Vec<Count> = out.iter().map(|m| m.len() as Count).collect();
-        let mut recv_counts = vec![0 as Count; n];
-        self.world
-            .all_to_all_into(&send_counts[..], &mut recv_counts[..]);
         let (send_displs, recv_displs) = (displacements(&send_counts), displacements(&recv_counts));
         // Both buffers at least one byte long: two empty slices share one
         // dangling address, which MPI reads as the send and receive

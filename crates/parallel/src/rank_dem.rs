@@ -124,6 +124,8 @@ struct Record {
 const FAILED: u8 = 1;
 const MOVED: u8 = 2;
 const MISSING: u8 = 4;
+/// Bytes of a ghost's update: velocity, spin, force, torque.
+const GHOST_UPDATE: usize = 96;
 const FULL: u64 = 1;
 const GHOST: u64 = 2;
 
@@ -263,12 +265,7 @@ impl<T: Transport> RankDem<T> {
         let others = self.comm.size() as u64 - 1;
         self.traffic.step_bytes += others;
         self.traffic.step_messages += others;
-        let flags: Vec<u8> = self
-            .comm
-            .all_gather(vec![flag])
-            .iter()
-            .map(|f| f.first().copied().unwrap_or(0))
-            .collect();
+        let flags = self.comm.all_gather_byte(flag);
         if let Some(rank) = flags.iter().position(|f| f & FAILED != 0) {
             return Err(match begun {
                 Err(e) => e.into(),
@@ -480,7 +477,7 @@ impl<T: Transport> RankDem<T> {
             .send
             .iter()
             .map(|list| {
-                let mut w = Writer(Vec::with_capacity(list.len() * 96));
+                let mut w = Writer(Vec::with_capacity(list.len() * GHOST_UPDATE));
                 for &i in list {
                     let i = i as usize;
                     w.v3(&p.velocity[i]);
@@ -494,7 +491,8 @@ impl<T: Transport> RankDem<T> {
         let (bytes, msgs) = sent(self.comm.rank(), &out);
         self.traffic.step_bytes += bytes;
         self.traffic.step_messages += msgs;
-        let got = self.comm.exchange(out);
+        let lengths: Vec<usize> = self.recv.iter().map(|l| l.len() * GHOST_UPDATE).collect();
+        let got = self.comm.exchange_sized(out, &lengths);
         let p = &mut self.dem.particles;
         for (src, m) in got.iter().enumerate() {
             let mut r = Reader::new(m);

@@ -19,6 +19,23 @@ pub trait Transport {
     /// entry `r` is what rank `r` sent here. `out` has `size` entries.
     fn exchange(&self, out: Vec<Vec<u8>>) -> Vec<Vec<u8>>;
 
+    /// [`Transport::exchange`] where the receiver knows each message's
+    /// length beforehand (`lengths[r]` bytes from rank `r`): one collective
+    /// fewer where the transport can use that.
+    fn exchange_sized(&self, out: Vec<Vec<u8>>, lengths: &[usize]) -> Vec<Vec<u8>> {
+        let got = self.exchange(out);
+        debug_assert!(got.iter().zip(lengths).all(|(m, &l)| m.len() == l));
+        got
+    }
+
+    /// Every rank's byte, by rank.
+    fn all_gather_byte(&self, mine: u8) -> Vec<u8> {
+        self.all_gather(vec![mine])
+            .iter()
+            .map(|m| m.first().copied().unwrap_or(0))
+            .collect()
+    }
+
     /// Every rank's `mine`, by rank.
     fn all_gather(&self, mine: Vec<u8>) -> Vec<Vec<u8>> {
         self.exchange(vec![mine; self.size()])
