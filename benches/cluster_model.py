@@ -6,15 +6,21 @@
 The bed: N = 1e7 of the paper's particles (d 3 mm) at a solids fraction
 of 0.55 in a cylinder as tall as it is wide (0.69 m), the dense case.
 Each rank's step costs (owned + g * ghosts) / RATE of compute, RATE the
-particle-steps per second of one rank on one core (measured: the 45,000
-poured bed on this machine, `benches/peers/liggghts_poured_bed.sh`,
-granflow-parallel's one-rank line) and g a ghost's cost against an owned
-particle's (a ghost pays its pairs with owned particles, its drift and its
-wall contacts, not its pairs with other ghosts: measured from the two-rank
-line as below), plus its messages: per step the ghosts' update, 96 bytes
+particle-steps per second of one rank on one core (the slowest of the
+one-rank rounds on the 45,000 poured bed here, 3.0e6,
+`benches/peers/liggghts_poured_bed.sh`, book/src/measured/
+dem_ranks_poured_bed.md) and g a ghost's cost against an owned
+particle's (a ghost pays its drift, its wall contacts and its pairs with
+owned particles, fewer than half of its pairs, not those with other
+ghosts: g = 0.5 is an assumption, not measured: the poured bed's ghosts
+are 4 % of a rank's particles, too few to time apart), plus its messages: per step the ghosts' update, 96 bytes
 a ghost from the rank that owns it, and one all-gather of a byte for the
 list criterion (log2 P latencies); on an InfiniBand HDR cluster a
 latency of 1.5 us and 20 GB/s a link (stated, not measured here).
+
+Memory: BYTES_PER_PARTICLE held per particle, owned or ghost (1,170:
+the one engine's peak resident memory on the 45,000 bed, 52.8 MB with the
+program and the bed's text, /usr/bin/time -f %M).
 
 Two decompositions: granflow-parallel's slabs along the height (each at
 least the halo, 2 r + skin = 3.6 mm, thick: at most H / halo ranks), and
@@ -24,9 +30,9 @@ ghost shell is six faces of a block. Prints one markdown table.
 import math
 import sys
 
-rate = float(sys.argv[1]) if len(sys.argv) > 1 else 2.67e6
+rate = float(sys.argv[1]) if len(sys.argv) > 1 else 3.0e6
 g = float(sys.argv[2]) if len(sys.argv) > 2 else 0.5
-per_particle = float(sys.argv[3]) if len(sys.argv) > 3 else 700.0
+per_particle = float(sys.argv[3]) if len(sys.argv) > 3 else 1170.0
 
 N = 1e7
 d = 3e-3

@@ -135,6 +135,8 @@ target/release/examples/coarse_rtd_plot "$gen/coarse_rtd_top_spray.png" "the pap
   "k = 1.5 (13,333 parcels)" book/src/runs/coarse/top_spray_k1.5_rtd.csv \
   "k = 2 (5,625 parcels)" book/src/runs/coarse/top_spray_k2_rtd.csv \
   "k = 3 (1,667 parcels)" book/src/runs/coarse/top_spray_k3_rtd.csv
+python3 benches/cluster_model.py > "$tmp/cluster.md"
+mv "$tmp/cluster.md" "$gen/cluster_model.md"
 target/release/examples/paper_table "quick scenes (6,000 particles, 0.7 s)" \
   book/src/runs/wurster_quick.summary.json book/src/runs/top_spray_quick.summary.json \
   "full Wurster (45,000 particles), its first 0.72 s" book/src/runs/wurster_full_072.summary.json - \
