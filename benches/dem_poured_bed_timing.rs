@@ -23,56 +23,20 @@
 mod engine_timing;
 
 use granflow_contact::{
-    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, TangentialModel, WallMaterial,
+    ContactModel, ContactSpec, DampingMapping, DampingQuadrature, TangentialModel,
 };
-use granflow_dem::{Dem, DemConfig, Leaving, Particles};
-use granflow_walls::{Primitive, Wall, WallSet};
-use nalgebra::Vector3;
+use granflow_dem::Dem;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().filter(|a| a != "--bench").collect();
     let file = args.get(1).ok_or("usage: BED.txt BOX_SIDE STEPS")?;
     let side: f64 = args.get(2).ok_or("box side (m)")?.parse()?;
     let steps: usize = args.get(3).map_or(Ok(5000), |s| s.parse())?;
-    let text = std::fs::read_to_string(file)?;
-    let mut p = Particles::new();
-    let mut top = 0.0f64;
-    for (k, line) in text.lines().enumerate() {
-        let v: Vec<f64> = line
-            .split_whitespace()
-            .filter_map(|s| s.parse().ok())
-            .collect();
-        if v.len() < 4 {
-            continue;
-        }
-        p.push(Vector3::new(v[0], v[1], v[2]), v[3], 1500.0)
-            .map_err(|e| format!("line {}: {e}", k + 1))?;
-        top = top.max(v[2] + v[3]);
-    }
+    // The bed and its box, the material and the step: the peer
+    // comparison's, as granflow-parallel's rank programs read it.
+    let bed = granflow_parallel::peer_bed(file, side)?;
+    let (p, walls, cfg) = (bed.particles, bed.walls, bed.cfg);
     let n = p.len();
-    let height = (2.0 * top).max(0.05);
-    let mut walls = WallSet::new();
-    for (point, normal) in [
-        (Vector3::zeros(), Vector3::z()),
-        (Vector3::new(0.0, 0.0, height), -Vector3::z()),
-        (Vector3::zeros(), Vector3::x()),
-        (Vector3::new(side, 0.0, 0.0), -Vector3::x()),
-        (Vector3::zeros(), Vector3::y()),
-        (Vector3::new(0.0, side, 0.0), -Vector3::y()),
-    ] {
-        walls.push(Wall::primitive(Primitive::Plane { point, normal })?);
-    }
-    let material = granflow_contact::paper::material();
-    let mut cfg = DemConfig::new(
-        2e-6,
-        6e-4,
-        Vector3::repeat(-0.005),
-        Vector3::new(side, side, height) + Vector3::repeat(0.005),
-        material,
-    );
-    cfg.gravity = Vector3::new(0.0, 0.0, -9.81);
-    cfg.wall = WallMaterial::Elastic(material);
-    cfg.leaving = Leaving::Error;
     let model = args.get(4).map_or("liggghts-like", |s| s.as_str());
     if !matches!(model, "liggghts-like" | "default" | "frictionless") {
         return Err(

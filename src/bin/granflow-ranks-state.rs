@@ -12,21 +12,7 @@
 
 use granflow::checkpoint;
 use granflow_dem::{Dem, DemConfig, DemState};
-use granflow_parallel::{MpiTransport, RankDem, Transport, dem_hash, report};
-
-fn arg<T: std::str::FromStr>(args: &[String], name: &str) -> Result<Option<T>, String> {
-    match args.iter().position(|a| a == name) {
-        None => Ok(None),
-        Some(k) => {
-            let v = args
-                .get(k + 1)
-                .ok_or(format!("{name}: a value is missing"))?;
-            v.parse()
-                .map(Some)
-                .map_err(|_| format!("{name} {v:?}: not a valid value"))
-        }
-    }
-}
+use granflow_parallel::{MpiTransport, RankDem, Transport, check_one_engine, flag, report};
 
 type Setup = (
     DemState,
@@ -58,9 +44,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .filter(|a| !a.starts_with("--"))
         .ok_or("usage: granflow-ranks-state CHECKPOINT [--scene SCENE] [--steps S] [--check] [--axis K]")?
         .clone();
-    let scene: Option<String> = arg(&args, "--scene")?;
-    let steps: usize = arg(&args, "--steps")?.unwrap_or(1000);
-    let axis: Option<usize> = arg(&args, "--axis")?;
+    let scene: Option<String> = flag(&args, "--scene")?;
+    let steps: usize = flag(&args, "--steps")?.unwrap_or(1000);
+    let axis: Option<usize> = flag(&args, "--axis")?;
     let check = args.iter().any(|a| a == "--check");
     let (state, walls, model, cfg) = setup(&ckpt, scene.as_deref())?;
     let n = state.particles.len();
@@ -77,17 +63,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if check && rank == 0 {
         let (state, walls, model, cfg) = setup(&ckpt, scene.as_deref())?;
-        let mut one = Dem::from_state(state, walls, model, cfg)?;
-        one.run(warm + steps)?;
-        let want = dem_hash(&one);
-        if want != hash {
-            eprintln!(
-                "{} ranks: {hash:016x}, the one engine: {want:016x}",
-                r.loads().len()
-            );
-            std::process::exit(1);
+        let one = Dem::from_state(state, walls, model, cfg)?;
+        match check_one_engine(one, warm + steps, hash, r.slabs().cuts().len() + 1) {
+            Ok(line) => println!("{line}"),
+            Err(e) => {
+                eprintln!("{e}");
+                std::process::exit(1);
+            }
         }
-        println!("the one engine: {want:016x} (the same)");
     }
     Ok(())
 }

@@ -37,6 +37,7 @@
 //! (a list of two integers per particle every `sort_every` builds).
 //! The gas and the coupled scene are not decomposed here.
 
+mod beds;
 mod hash;
 #[cfg(feature = "mpi")]
 mod mpi_transport;
@@ -47,11 +48,12 @@ mod slabs;
 mod transport;
 mod wire;
 
+pub use beds::{Bed, THROWN_BOX, box_walls, peer_bed, thrown_bed};
 pub use hash::{ParticleBits, dem_hash, state_hash};
 #[cfg(feature = "mpi")]
 pub use mpi_transport::MpiTransport;
 pub use rank_dem::{RankDem, RankLoad, RankTiming, Traffic};
-pub use report::report;
+pub use report::{check_one_engine, flag, report};
 pub use slabs::{BINS, Slabs};
 pub use transport::{ThreadRanks, ThreadTransport, Transport};
 

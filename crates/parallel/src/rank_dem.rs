@@ -15,7 +15,7 @@ use crate::ParallelError;
 use crate::hash::{ParticleBits, pair_bits, particle_bits, state_hash};
 use crate::slabs::{BINS, Slabs};
 use crate::transport::Transport;
-use crate::wire::{Reader, Writer};
+use crate::wire::{Columns, Reader, Writer};
 
 /// Bytes and messages this rank has sent: the exchanges' messages that
 /// were not empty, and every all-gather's (one message to each other
@@ -109,13 +109,7 @@ enum From {
 }
 
 struct Record {
-    id: u64,
-    /// Position, velocity, angular velocity, force, torque, external force
-    /// and torque, velocity integral.
-    vectors: [Vector3<f64>; 8],
-    /// Radius, mass, inertia, external damping.
-    scalars: [f64; 4],
-    fields: Vec<f64>,
+    columns: Columns,
     walls: WallHist,
     /// (partner id, history seen from this particle).
     pairs: Vec<(u64, ContactHistory)>,
@@ -424,8 +418,7 @@ impl<T: Transport> RankDem<T> {
         for (a, b, h) in &pairs {
             w.u64(*a);
             w.u64(*b);
-            w.v3(&h.tangential);
-            w.v3(&h.rolling);
+            w.history(h);
         }
         let (mut parts, mut all_pairs) = (Vec::new(), Vec::new());
         for m in self.comm.all_gather(w.0) {
@@ -437,11 +430,7 @@ impl<T: Transport> RankDem<T> {
             }
             for _ in 0..r.u64() {
                 let (a, b) = (r.u64(), r.u64());
-                let h = ContactHistory {
-                    tangential: r.v3(),
-                    rolling: r.v3(),
-                };
-                all_pairs.push((a, b, h));
+                all_pairs.push((a, b, r.history()));
             }
         }
         state_hash(parts, all_pairs)
@@ -596,37 +585,13 @@ impl<T: Transport> RankDem<T> {
                 let w = &mut out[d];
                 w.u64(FULL);
                 w.u64(key[i]);
-                w.u64(p.id[i]);
-                for v in [
-                    &p.position[i],
-                    &p.velocity[i],
-                    &p.omega[i],
-                    &p.force[i],
-                    &p.torque[i],
-                    &p.external_force[i],
-                    &p.external_torque[i],
-                    &p.velocity_integral[i],
-                ] {
-                    w.v3(v);
-                }
-                for s in [p.radius[i], p.mass[i], p.inertia[i], p.external_damping[i]] {
-                    w.f64(s);
-                }
-                fields.iter().for_each(|f| w.f64(f[i]));
-                let walls = &self.dem.wall_histories()[i];
-                w.u64(walls.len() as u64);
-                for (wall, feature, h) in walls {
-                    w.u64(u64::from(*wall));
-                    w.u64(u64::from(*feature));
-                    w.v3(&h.tangential);
-                    w.v3(&h.rolling);
-                }
+                w.columns(p, i, &fields);
+                w.wall_histories(&self.dem.wall_histories()[i]);
                 let pairs = partner_hist.get(&i).map_or(&[][..], |v| v.as_slice());
                 w.u64(pairs.len() as u64);
                 for (other, h) in pairs {
                     w.u64(*other);
-                    w.v3(&h.tangential);
-                    w.v3(&h.rolling);
+                    w.history(h);
                 }
             }
             for g in slabs.ghost_ranks(&p.position[i], self.halo, d) {
@@ -701,7 +666,7 @@ impl<T: Transport> RankDem<T> {
         for a in &arrivals {
             if let From::Remote(rec) = &a.from {
                 for &(other, h) in &rec.pairs {
-                    let (k, h) = by_ids(rec.id, other, h);
+                    let (k, h) = by_ids(rec.columns.id, other, h);
                     known.insert(k, h);
                 }
             }
@@ -741,22 +706,9 @@ impl<T: Transport> RankDem<T> {
                     });
                 }
                 From::Remote(rec) => {
-                    let v = &rec.vectors;
-                    np.position.push(v[0]);
-                    np.velocity.push(v[1]);
-                    np.omega.push(v[2]);
-                    np.force.push(v[3]);
-                    np.torque.push(v[4]);
-                    np.external_force.push(v[5]);
-                    np.external_torque.push(v[6]);
-                    np.velocity_integral.push(v[7]);
-                    np.radius.push(rec.scalars[0]);
-                    np.mass.push(rec.scalars[1]);
-                    np.inertia.push(rec.scalars[2]);
-                    np.external_damping.push(rec.scalars[3]);
-                    np.id.push(rec.id);
+                    rec.columns.push_to(&mut np);
                     for (k, nfv) in new_fields.iter_mut().enumerate() {
-                        nfv.push(rec.fields.get(k).copied().unwrap_or(0.0));
+                        nfv.push(rec.columns.fields.get(k).copied().unwrap_or(0.0));
                     }
                     walls.push(rec.walls.clone());
                 }
@@ -820,61 +772,31 @@ fn read_record(r: &mut Reader<'_>, nf: usize, me: u32) -> Arrival {
         let z = Vector3::zeros();
         let vectors = [r.v3(), r.v3(), r.v3(), r.v3(), r.v3(), z, z, z];
         let scalars = [r.f64(), r.f64(), r.f64(), 0.0];
+        let columns = Columns {
+            id,
+            vectors,
+            scalars,
+            fields: Vec::new(),
+        };
         return Arrival {
             key,
             owner,
             from: From::Remote(Box::new(Record {
-                id,
-                vectors,
-                scalars,
-                fields: Vec::new(),
+                columns,
                 walls: Vec::new(),
                 pairs: Vec::new(),
             })),
         };
     }
     debug_assert_eq!(tag, FULL);
-    let id = r.u64();
-    let vectors = [
-        r.v3(),
-        r.v3(),
-        r.v3(),
-        r.v3(),
-        r.v3(),
-        r.v3(),
-        r.v3(),
-        r.v3(),
-    ];
-    let scalars = [r.f64(), r.f64(), r.f64(), r.f64()];
-    let fields = (0..nf).map(|_| r.f64()).collect();
-    let walls = (0..r.u64())
-        .map(|_| {
-            let (wall, feature) = (r.u64() as u32, r.u64() as u32);
-            let h = ContactHistory {
-                tangential: r.v3(),
-                rolling: r.v3(),
-            };
-            (wall, feature, h)
-        })
-        .collect();
-    let pairs = (0..r.u64())
-        .map(|_| {
-            let other = r.u64();
-            let h = ContactHistory {
-                tangential: r.v3(),
-                rolling: r.v3(),
-            };
-            (other, h)
-        })
-        .collect();
+    let columns = r.columns(nf);
+    let walls = r.wall_histories();
+    let pairs = (0..r.u64()).map(|_| (r.u64(), r.history())).collect();
     Arrival {
         key,
         owner: me,
         from: From::Remote(Box::new(Record {
-            id,
-            vectors,
-            scalars,
-            fields,
+            columns,
             walls,
             pairs,
         })),

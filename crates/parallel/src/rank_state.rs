@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use crate::ParallelError;
 use crate::rank_dem::RankDem;
 use crate::transport::Transport;
-use crate::wire::{Reader, Writer};
+use crate::wire::{Columns, Reader, Writer};
 
 impl<T: Transport> RankDem<T> {
     /// The whole state over all ranks, as the one engine's
@@ -28,34 +28,12 @@ impl<T: Transport> RankDem<T> {
         let mut w = Writer::default();
         let owned: Vec<usize> = (0..p.len()).filter(|&i| self.owner[i] == me).collect();
         w.u64(owned.len() as u64);
+        let fields: Vec<&[f64]> = (0..names.len()).map(|k| p.column(k)).collect();
         for &i in &owned {
             w.u64(self.key[i]);
-            w.u64(p.id[i]);
-            for v in [
-                &p.position[i],
-                &p.velocity[i],
-                &p.omega[i],
-                &p.force[i],
-                &p.torque[i],
-                &p.external_force[i],
-                &p.external_torque[i],
-                &p.velocity_integral[i],
-                &xb[i],
-            ] {
-                w.v3(v);
-            }
-            for s in [p.radius[i], p.mass[i], p.inertia[i], p.external_damping[i]] {
-                w.f64(s);
-            }
-            (0..names.len()).for_each(|k| w.f64(p.column(k)[i]));
-            let walls = &self.dem.wall_histories()[i];
-            w.u64(walls.len() as u64);
-            for (wall, feature, h) in walls {
-                w.u64(u64::from(*wall));
-                w.u64(u64::from(*feature));
-                w.v3(&h.tangential);
-                w.v3(&h.rolling);
-            }
+            w.columns(p, i, &fields);
+            w.v3(&xb[i]);
+            w.wall_histories(&self.dem.wall_histories()[i]);
         }
         // A pair by the rank owning its first particle (the lower key).
         let pairs: Vec<(usize, &ContactHistory)> = self
@@ -72,8 +50,7 @@ impl<T: Transport> RankDem<T> {
             let (i, j) = self.dem.pairs()[k];
             w.u64(self.key[i as usize]);
             w.u64(self.key[j as usize]);
-            w.v3(&h.tangential);
-            w.v3(&h.rolling);
+            w.history(h);
         }
         let all = self.comm.all_gather(w.0);
         let n: usize = all.iter().map(|m| Reader::new(m).u64() as usize).sum();
@@ -83,35 +60,18 @@ impl<T: Transport> RankDem<T> {
             let mut r = Reader::new(m);
             for _ in 0..r.u64() {
                 let key = r.u64() as usize;
-                let id = r.u64();
-                let v: [Vector3<f64>; 9] = std::array::from_fn(|_| r.v3());
-                let s: [f64; 4] = std::array::from_fn(|_| r.f64());
-                let fields = (0..names.len()).map(|_| r.f64()).collect();
-                let walls = (0..r.u64())
-                    .map(|_| {
-                        let (wall, feature) = (r.u64() as u32, r.u64() as u32);
-                        let h = ContactHistory {
-                            tangential: r.v3(),
-                            rolling: r.v3(),
-                        };
-                        (wall, feature, h)
-                    })
-                    .collect();
+                let columns = r.columns(names.len());
+                let build = r.v3();
+                let walls = r.wall_histories();
                 slots[key] = Some(Slot {
-                    id,
-                    v,
-                    s,
-                    fields,
+                    columns,
+                    build,
                     walls,
                 });
             }
             for _ in 0..r.u64() {
                 let (a, b) = (r.u64() as u32, r.u64() as u32);
-                let h = ContactHistory {
-                    tangential: r.v3(),
-                    rolling: r.v3(),
-                };
-                list.push(((a, b), h));
+                list.push(((a, b), r.history()));
             }
         }
         list.sort_unstable_by_key(|e| e.0);
@@ -120,22 +80,10 @@ impl<T: Transport> RankDem<T> {
         let (mut wall_histories, mut positions_at_build) = (Vec::new(), Vec::new());
         for slot in slots {
             let s = slot.expect("the keys of a rank run are its particles' places, 0..n");
-            np.position.push(s.v[0]);
-            np.velocity.push(s.v[1]);
-            np.omega.push(s.v[2]);
-            np.force.push(s.v[3]);
-            np.torque.push(s.v[4]);
-            np.external_force.push(s.v[5]);
-            np.external_torque.push(s.v[6]);
-            np.velocity_integral.push(s.v[7]);
-            positions_at_build.push(s.v[8]);
-            np.radius.push(s.s[0]);
-            np.mass.push(s.s[1]);
-            np.inertia.push(s.s[2]);
-            np.external_damping.push(s.s[3]);
-            np.id.push(s.id);
-            for (c, v) in columns.iter_mut().zip(s.fields) {
-                c.push(v);
+            s.columns.push_to(&mut np);
+            positions_at_build.push(s.build);
+            for (c, v) in columns.iter_mut().zip(&s.columns.fields) {
+                c.push(*v);
             }
             wall_histories.push(s.walls);
         }
@@ -218,12 +166,8 @@ impl<T: Transport> RankDem<T> {
 
 /// One particle of a gathered state.
 struct Slot {
-    id: u64,
-    /// Position, velocity, angular velocity, force, torque, external force
-    /// and torque, velocity integral, build position.
-    v: [Vector3<f64>; 9],
-    /// Radius, mass, inertia, external damping.
-    s: [f64; 4],
-    fields: Vec<f64>,
+    columns: Columns,
+    /// Where it was at the last list build.
+    build: Vector3<f64>,
     walls: granflow_dem::WallHist,
 }

@@ -1,8 +1,48 @@
-//! The lines a rank program prints: the speed, the state hash and the
-//! slabs, then each rank's particles, ghosts and traffic per step.
+//! What the rank programs share: their flags' values, the lines they
+//! print (the speed, the state hash and the slabs, then each rank's time
+//! by part, particles, ghosts and traffic per step), and the check against
+//! the one engine.
 
+use granflow_dem::{Dem, DemError};
+
+use crate::hash::dem_hash;
 use crate::rank_dem::RankDem;
 use crate::transport::Transport;
+
+/// The value after `name` in `args`, parsed; `None` if `name` is absent.
+pub fn flag<T: std::str::FromStr>(args: &[String], name: &str) -> Result<Option<T>, String> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(None),
+        Some(k) => {
+            let v = args
+                .get(k + 1)
+                .ok_or(format!("{name}: a value is missing"))?;
+            v.parse()
+                .map(Some)
+                .map_err(|_| format!("{name} {v:?}: not a valid value"))
+        }
+    }
+}
+
+/// Run `one` (the one engine from the rank run's start) `steps` steps and
+/// compare its hash with the ranks' `hash`: the line to print, or the
+/// error naming both hashes.
+pub fn check_one_engine(
+    mut one: Dem,
+    steps: usize,
+    hash: u64,
+    ranks: usize,
+) -> Result<String, String> {
+    one.run(steps).map_err(|e: DemError| e.to_string())?;
+    let want = dem_hash(&one);
+    if want == hash {
+        Ok(format!("the one engine: {want:016x} (the same)"))
+    } else {
+        Err(format!(
+            "{ranks} ranks: {hash:016x}, the one engine: {want:016x}"
+        ))
+    }
+}
 
 /// Rank 0's report of `steps` steps timed at `seconds` of a run over
 /// `particles` in all, with `all_steps` taken in all (the traffic is per

@@ -2,7 +2,45 @@
 //! (by their bits, so that a value crosses unchanged), written and read
 //! in the same order.
 
+use granflow_contact::ContactHistory;
+use granflow_dem::{Particles, WallHist};
 use nalgebra::Vector3;
+
+/// One particle's columns as they cross: its id; position, velocity,
+/// angular velocity, force, torque, external force and torque, velocity
+/// integral; radius, mass, inertia, external damping; its extra fields.
+#[derive(Debug, Clone)]
+pub struct Columns {
+    /// Its id.
+    pub id: u64,
+    /// The vectors, in the order above.
+    pub vectors: [Vector3<f64>; 8],
+    /// The scalars, in the order above.
+    pub scalars: [f64; 4],
+    /// The extra fields, in the order of [`Particles::field_names`].
+    pub fields: Vec<f64>,
+}
+
+impl Columns {
+    /// Append these columns as particle `Particles::len()` of `p` (its
+    /// extra fields apart: the caller sets them by name).
+    pub fn push_to(&self, p: &mut Particles) {
+        let v = &self.vectors;
+        p.position.push(v[0]);
+        p.velocity.push(v[1]);
+        p.omega.push(v[2]);
+        p.force.push(v[3]);
+        p.torque.push(v[4]);
+        p.external_force.push(v[5]);
+        p.external_torque.push(v[6]);
+        p.velocity_integral.push(v[7]);
+        p.radius.push(self.scalars[0]);
+        p.mass.push(self.scalars[1]);
+        p.inertia.push(self.scalars[2]);
+        p.external_damping.push(self.scalars[3]);
+        p.id.push(self.id);
+    }
+}
 
 /// Appends values to a message.
 #[derive(Debug, Default)]
@@ -24,6 +62,45 @@ impl Writer {
         for k in 0..3 {
             self.f64(v[k]);
         }
+    }
+}
+
+impl Writer {
+    /// A contact history.
+    pub fn history(&mut self, h: &ContactHistory) {
+        self.v3(&h.tangential);
+        self.v3(&h.rolling);
+    }
+
+    /// A particle's wall-contact histories.
+    pub fn wall_histories(&mut self, walls: &WallHist) {
+        self.u64(walls.len() as u64);
+        for (wall, feature, h) in walls {
+            self.u64(u64::from(*wall));
+            self.u64(u64::from(*feature));
+            self.history(h);
+        }
+    }
+
+    /// Particle `i`'s [`Columns`] (`fields`: its store's extra columns).
+    pub fn columns(&mut self, p: &Particles, i: usize, fields: &[&[f64]]) {
+        self.u64(p.id[i]);
+        for v in [
+            &p.position[i],
+            &p.velocity[i],
+            &p.omega[i],
+            &p.force[i],
+            &p.torque[i],
+            &p.external_force[i],
+            &p.external_torque[i],
+            &p.velocity_integral[i],
+        ] {
+            self.v3(v);
+        }
+        for s in [p.radius[i], p.mass[i], p.inertia[i], p.external_damping[i]] {
+            self.f64(s);
+        }
+        fields.iter().for_each(|f| self.f64(f[i]));
     }
 }
 
@@ -66,6 +143,40 @@ impl<'a> Reader<'a> {
         let y = self.f64();
         let z = self.f64();
         Vector3::new(x, y, z)
+    }
+
+    /// The next contact history.
+    pub fn history(&mut self) -> ContactHistory {
+        let tangential = self.v3();
+        let rolling = self.v3();
+        ContactHistory {
+            tangential,
+            rolling,
+        }
+    }
+
+    /// The next wall-contact histories.
+    pub fn wall_histories(&mut self) -> WallHist {
+        (0..self.u64())
+            .map(|_| {
+                let (wall, feature) = (self.u64() as u32, self.u64() as u32);
+                (wall, feature, self.history())
+            })
+            .collect()
+    }
+
+    /// The next [`Columns`], with `fields` extra fields.
+    pub fn columns(&mut self, fields: usize) -> Columns {
+        let id = self.u64();
+        let vectors = std::array::from_fn(|_| self.v3());
+        let scalars = std::array::from_fn(|_| self.f64());
+        let fields = (0..fields).map(|_| self.f64()).collect();
+        Columns {
+            id,
+            vectors,
+            scalars,
+            fields,
+        }
     }
 }
 

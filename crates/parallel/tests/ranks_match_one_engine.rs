@@ -1,81 +1,29 @@
-//! The decomposed DEM against the one engine: a dense random bed of
-//! spheres thrown about in a box of six walls, with gravity, so that
-//! particles collide, cross the slab cuts (migrating with their
-//! histories), touch the walls and are re-sorted in memory; its state hash
-//! after the run on 1, 2, 3 and 4 ranks (threads of this process) must be
-//! the one engine's: the same bits, not a tolerance.
+//! The decomposed DEM against the one engine on the thrown bed
+//! (`granflow_parallel::thrown_bed`: 900 spheres thrown about in a box of
+//! six walls, with gravity, so that particles collide, cross the slab cuts
+//! migrating with their histories, touch the walls and are re-sorted in
+//! memory): its state hash after the run on 1, 2, 3 and 4 ranks (threads
+//! of this process) must be the one engine's: the same bits, not a
+//! tolerance.
 
-use granflow_contact::{ContactModel, ContactSpec, WallMaterial};
-use granflow_dem::fill::{Rng, random_fill};
-use granflow_dem::{Dem, DemConfig, Particles};
-use granflow_parallel::{RankDem, ThreadRanks, Transport, dem_hash};
-use granflow_walls::{Primitive, Wall, WallSet};
+use granflow_dem::{Dem, Particles};
+use granflow_parallel::{RankDem, ThreadRanks, Transport, dem_hash, thrown_bed};
 use nalgebra::Vector3;
 
-const SIDE: f64 = 0.03;
-const HEIGHT: f64 = 0.06;
-
-fn walls() -> WallSet {
-    let mut walls = WallSet::new();
-    for (point, normal) in [
-        (Vector3::zeros(), Vector3::z()),
-        (Vector3::new(0.0, 0.0, HEIGHT), -Vector3::z()),
-        (Vector3::zeros(), Vector3::x()),
-        (Vector3::new(SIDE, 0.0, 0.0), -Vector3::x()),
-        (Vector3::zeros(), Vector3::y()),
-        (Vector3::new(0.0, SIDE, 0.0), -Vector3::y()),
-    ] {
-        walls.push(Wall::primitive(Primitive::Plane { point, normal }).unwrap());
-    }
-    walls
-}
-
-/// 900 spheres of 1.2-1.8 mm radius at random in the box (a quarter of it
-/// solid), each thrown at up to 1.5 m/s, spinning.
 fn bed() -> Particles {
-    let mut p = Particles::new();
-    random_fill(
-        &mut p,
-        &walls(),
-        Vector3::repeat(0.0),
-        Vector3::new(SIDE, SIDE, HEIGHT),
-        900,
-        |rng| rng.range(1.2e-3, 1.8e-3),
-        1500.0,
-        1e-5,
-        7,
-    )
-    .unwrap();
-    let mut rng = Rng::new(11);
-    for i in 0..p.len() {
-        p.velocity[i] = Vector3::new(
-            rng.range(-1.5, 1.5),
-            rng.range(-1.5, 1.5),
-            rng.range(-1.5, 1.5),
-        );
-        p.omega[i] = Vector3::new(rng.range(-50.0, 50.0), 0.0, rng.range(-50.0, 50.0));
-    }
-    p
+    thrown_bed().unwrap().particles
 }
 
-fn config() -> DemConfig {
-    let material = granflow_contact::paper::material();
-    let mut cfg = DemConfig::new(
-        2e-6,
-        4e-4,
-        Vector3::repeat(-0.002),
-        Vector3::new(SIDE, SIDE, HEIGHT) + Vector3::repeat(0.002),
-        material,
-    );
-    cfg.gravity = Vector3::new(0.0, 0.0, -9.81);
-    cfg.wall = WallMaterial::Elastic(material);
-    // Re-sorted every third build, to cross many re-sorts in a short run.
-    cfg.sort_every = 3;
-    cfg
+fn walls() -> granflow_walls::WallSet {
+    thrown_bed().unwrap().walls
 }
 
-fn model() -> ContactModel {
-    ContactModel::new(ContactSpec::hertz_mindlin(0.8, 0.3)).unwrap()
+fn config() -> granflow_dem::DemConfig {
+    thrown_bed().unwrap().cfg
+}
+
+fn model() -> granflow_contact::ContactModel {
+    thrown_bed().unwrap().model
 }
 
 const STEPS: usize = 3000;
