@@ -39,6 +39,7 @@
 
 mod beds;
 mod hash;
+mod migrate;
 #[cfg(feature = "mpi")]
 mod mpi_transport;
 mod rank_dem;
