@@ -33,7 +33,16 @@ fn setup(ckpt: &str, scene: Option<&str>) -> Result<Setup, Box<dyn std::error::E
     Ok((sim.dem().state(), sim.apparatus.walls.clone(), model, cfg))
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() {
+    // The error's own words (the figures of a refused decomposition, the
+    // file of a bad bed), exit status 2.
+    if let Err(e) = run() {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    }
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let comm = MpiTransport::init().ok_or("MPI was initialised already")?;
     rayon::ThreadPoolBuilder::new()

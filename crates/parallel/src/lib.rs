@@ -68,7 +68,8 @@ pub enum ParallelError {
     Dem(#[from] DemError),
     /// The domain is too short along the cut axis for the slabs.
     #[error(
-        "{ranks} ranks along axis {axis}: the domain's {length} m cannot hold {ranks} slabs each as thick as the halo, {halo} m (the pair cut-off 2 r_max plus the skin); use fewer ranks"
+        "{ranks} ranks along axis {axis}: the domain's {length:.4} m cannot hold {ranks} slabs each as thick as the halo, {halo:.5} m (the pair cut-off 2 r_max plus the skin); at most {} ranks fit",
+        (.length / .halo).floor()
     )]
     SlabsTooThin {
         /// Ranks asked for.

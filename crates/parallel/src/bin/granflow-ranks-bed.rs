@@ -15,7 +15,16 @@ use granflow_parallel::{
     MpiTransport, RankDem, Transport, check_one_engine, flag, peer_bed, report, thrown_bed,
 };
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() {
+    // The error's own words (the figures of a refused decomposition, the
+    // file of a bad bed), exit status 2.
+    if let Err(e) = run() {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    }
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let comm = MpiTransport::init().ok_or("MPI was initialised already")?;
     // The main thread a worker of the pool: a step's parallel loops then
