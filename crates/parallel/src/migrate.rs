@@ -78,8 +78,9 @@ impl<T: Transport> RankDem<T> {
             });
             self.traffic.build_bytes += w.0.len() as u64 * others;
             self.traffic.build_messages += others;
-            let mut all = Vec::with_capacity(self.next_id as usize);
-            for m in self.comm.all_gather(w.0) {
+            let gathered = self.comm.all_gather(w.0);
+            let mut all = Vec::with_capacity(gathered.iter().map(|m| m.len() / 16).sum());
+            for m in gathered {
                 let mut r = Reader::new(&m);
                 while !r.done() {
                     all.push((r.u64(), r.u64()));
