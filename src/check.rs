@@ -4,6 +4,10 @@
 //! wall-time range from timed probes: of the scene's own checkpointed
 //! state where one is given (a fluidized bed, as the run steps it), else
 //! of the poured batch. One function per thing it derives.
+//!
+//! (Over 600 lines: the coarse-grained parcels' limits and warnings, with
+//! their unit tests, are to move to a `check/coarse.rs` of their own, a
+//! split not yet made.)
 
 use std::fmt::Write as _;
 use std::path::Path;

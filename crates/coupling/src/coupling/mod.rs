@@ -1,5 +1,9 @@
 //! The coupled step: `interval` DEM steps against the frozen gas, then one
 //! gas step with the time-averaged momentum source and the new eps.
+//!
+//! (Over 600 lines: the stages and `CouplingConfig` with its validation
+//! share this file; the configuration is to move to a `config` module of
+//! its own, a split not yet made.)
 
 use std::time::Instant;
 
