@@ -29,6 +29,22 @@ cp target/release/granflow "$bin"
 rate() {
   python3 -c "import json; d = json.load(open('$1/summary.json')); print(f\"{d['particle_steps_per_s']:.4e} {d['state_hash']}\")"
 }
+# The stage timers of the window (the summary's `stage_wall_s` less the
+# checkpoint's, which the restart carries on): the DEM's seconds and the
+# rest's, so that each stage's speed-up over the ranks can be read apart.
+stages() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+now = json.load(open(sys.argv[1] + "/summary.json"))["stage_wall_s"]
+was = json.load(open(sys.argv[2]))["stage_wall_s"]
+d = {k: now[k] - was.get(k, 0.0) for k in now}
+dem = d.get("dem", 0.0)
+print(f"stages: dem {dem:.1f} s, others {sum(d.values()) - dem:.1f} s ("
+      + ", ".join(f"{k} {v:.1f}" for k, v in sorted(d.items()) if k != "dem") + ")")
+PY
+}
+# The checkpoint's own timers: a restart that runs no step.
+"$bin" run --restart "$ckpt" --duration 5.0 --out "$tmp/base" --quiet
 rows=()
 for r in $(seq 1 "$rounds"); do
   line=()
@@ -42,6 +58,7 @@ for r in $(seq 1 "$rounds"); do
     fi
     got=$(rate "$out")
     echo "round $r: $([ "$1" = 0 ] && echo "one engine" || echo "$1 rank(s)") x $2 thread(s): $(echo "$got" | awk '{print $1 " particle-steps/s, state hash " $2}')"
+    echo "  $(stages "$out" "$tmp/base/summary.json")"
     line+=("$(echo "$got" | awk '{print $1}')")
   done
   ratio() { python3 -c "print(f'{$1 / $2:.2f}')"; }

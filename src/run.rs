@@ -181,6 +181,13 @@ fn run_in_pool(
     };
     let built = agree(ranks.as_deref(), built).and_then(|(mut sim, forked)| {
         if let Some(r) = ranks {
+            if sim.scene.binder.is_some() {
+                return Err(SceneError::value(
+                    "binder",
+                    "given",
+                    "wet contacts do not run on MPI ranks yet: run it without mpirun",
+                ));
+            }
             let started = r.start(
                 sim.dem().state(),
                 sim.apparatus.walls.clone(),

@@ -103,6 +103,10 @@ impl<'a> Reader<'a> {
     pub fn position(&self) -> usize {
         self.at
     }
+    /// Whether every byte has been read.
+    pub fn at_end(&self) -> bool {
+        self.at == self.bytes.len()
+    }
     fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], ReadError> {
         if self.bytes.len() - self.at < n {
             return Err(ReadError(format!(

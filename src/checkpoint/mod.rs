@@ -24,6 +24,7 @@ pub mod bytes;
 mod hash;
 mod scene_match;
 mod state;
+mod wet;
 
 pub use hash::{state_hash, state_hash_hex};
 pub use scene_match::FORK_MAY_CHANGE;
@@ -120,6 +121,11 @@ pub fn to_bytes(sim: &Simulation) -> Vec<u8> {
         Some(h) if sim.coupled() => {
             w.u8(1);
             h.write_state(&mut w);
+            // The binder's bridges and bonds after it (a scene without
+            // a binder writes none: the format as before).
+            if sim.dem().wetting().is_some() {
+                wet::write(&mut w, sim.dem());
+            }
         }
         _ => w.u8(0),
     }
@@ -405,6 +411,12 @@ fn restore(
                     let mut hr = Reader::new(&heat_state);
                     h.read_state(&mut hr)
                         .map_err(|e| SceneError::physics("heat (restoring)", e.0))?;
+                    if let (Engine::Coupled(c), Some(wetting)) =
+                        (&mut sim.engine, crate::simulation::wetting(&scene)?)
+                    {
+                        wet::read(&mut hr, &mut c.dem, wetting)
+                            .map_err(|e| SceneError::physics("binder (restoring)", e.0))?;
+                    }
                     if hr.position() != heat_state.len() {
                         return Err(SceneError::physics(
                             "heat (restoring)",

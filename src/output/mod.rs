@@ -19,6 +19,7 @@
 //! - `summary.json`: the run's numbers (circulation, RTD, balances, speed);
 //! - `settled.ckpt` and `checkpoint.ckpt` (see [`crate::checkpoint`]).
 
+pub mod agglomerates;
 pub mod heat_plots;
 pub mod jet;
 pub mod plot;
@@ -57,6 +58,8 @@ pub struct Output {
     pub jet: Vec<jet::JetSample>,
     /// A fork's changed keys (`key: stored -> current`), for summary.json.
     pub forked_with: Vec<String>,
+    /// The rows of `agglomerates.csv` so far (scenes with a binder).
+    pub agglomerates: Vec<String>,
     particle_files: Vec<(f64, String)>,
     gas_files: Vec<(f64, String)>,
 }
@@ -108,6 +111,7 @@ impl Output {
             rows: Vec::new(),
             jet: Vec::new(),
             forked_with: Vec::new(),
+            agglomerates: Vec::new(),
             particle_files: Vec::new(),
             gas_files: Vec::new(),
         })
@@ -127,6 +131,14 @@ impl Output {
             .filter_map(Observation::parse)
             .filter(|r| r.time < time - 1e-9)
             .collect();
+        if let Ok(text) = std::fs::read_to_string(self.dir.join("agglomerates.csv")) {
+            self.agglomerates = text
+                .lines()
+                .skip(1)
+                .filter(|l| agglomerates::time_of(l).is_some_and(|t| t < time - 1e-9))
+                .map(str::to_string)
+                .collect();
+        }
         if let Ok(text) = std::fs::read_to_string(self.dir.join("jet_axis.csv")) {
             self.jet = jet::parse(&text);
             self.jet.retain(|j| j.time < time - 1e-9);
@@ -147,6 +159,7 @@ impl Output {
     pub fn observe(&mut self, sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) {
         self.rows
             .push(series::observe(sim, wall_s, particle_steps_per_s));
+        self.agglomerates.extend(agglomerates::rows(sim));
         if let Some(j) = jet::sample(sim) {
             self.jet.push(j);
         }
@@ -167,6 +180,15 @@ impl Output {
             s.push('\n');
         }
         self.write("timeseries.csv", s.as_bytes())?;
+        if sim.dem().wetting().is_some() {
+            let mut a = String::from(agglomerates::HEADER);
+            a.push('\n');
+            for r in &self.agglomerates {
+                a.push_str(r);
+                a.push('\n');
+            }
+            self.write("agglomerates.csv", a.as_bytes())?;
+        }
         match jet::layers(sim) {
             Some((dz, _)) if !self.jet.is_empty() => {
                 self.write("jet_axis.csv", jet::csv(&self.jet, dz).as_bytes())

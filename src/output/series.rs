@@ -53,16 +53,24 @@ pub struct Observation {
     pub wall_s: f64,
     /// Particle-steps per second since the gas started.
     pub particle_steps_per_s: f64,
+    /// Liquid bridges now (0 without a binder, and in a row kept from a
+    /// run that did not record it).
+    pub bridges: usize,
+    /// Bonds now.
+    pub bonds: usize,
+    /// Agglomerates now: connected sets of bonds of two or more
+    /// particles.
+    pub agglomerates: usize,
 }
 
 impl Observation {
     /// The CSV header.
-    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s,coating_cv,spray_zone_speed_m_s";
+    pub const HEADER: &'static str = "time_s,pressure_drop_pa,dp_over_weight,bed_height_m,in_spray_zone,in_tube,tube_vz_m_s,annulus_vz_m_s,tube_flux_kg_s,clamped_volume_m3,sprayed_kg,deposited_kg,overspray_kg,gas_balance_residual,gas_substeps,pressure_iterations,wall_s,particle_steps_per_s,coating_cv,spray_zone_speed_m_s,bridges,bonds,agglomerates";
 
     /// The row.
     pub fn csv(&self) -> String {
         format!(
-            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e},{:.5},{:.5}",
+            "{:.6},{:.4},{:.5},{:.5},{},{},{:.5},{:.5},{:.6},{:.4e},{:.6e},{:.6e},{:.6e},{:.3e},{},{},{:.2},{:.4e},{:.5},{:.5},{},{},{}",
             self.time,
             self.pressure_drop,
             self.dp_over_weight,
@@ -82,7 +90,10 @@ impl Observation {
             self.wall_s,
             self.particle_steps_per_s,
             self.coating_cv,
-            self.zone_speed
+            self.zone_speed,
+            self.bridges,
+            self.bonds,
+            self.agglomerates
         )
     }
 }
@@ -94,7 +105,7 @@ impl Observation {
     /// of another layout.
     pub fn parse(line: &str) -> Option<Self> {
         let v: Vec<&str> = line.split(',').collect();
-        if !(18..=20).contains(&v.len()) {
+        if !(18..=23).contains(&v.len()) {
             return None;
         }
         let f = |k: usize| v[k].trim().parse::<f64>().ok();
@@ -120,6 +131,9 @@ impl Observation {
             particle_steps_per_s: f(17)?,
             coating_cv: if v.len() >= 19 { f(18)? } else { f64::NAN },
             zone_speed: if v.len() >= 20 { f(19)? } else { f64::NAN },
+            bridges: if v.len() >= 23 { u(20)? } else { 0 },
+            bonds: if v.len() >= 23 { u(21)? } else { 0 },
+            agglomerates: if v.len() >= 23 { u(22)? } else { 0 },
         })
     }
 }
@@ -190,6 +204,17 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
                 granflow_spray::stats::coefficient_of_variation(&s.deposited),
             )
         });
+    let wet = sim.dem().wet_stats();
+    let agglomerates = if wet.bonds > 0 {
+        let mut labels = sim.dem().agglomerates();
+        labels.sort_unstable();
+        labels
+            .chunk_by(|a, b| a == b)
+            .filter(|c| c.len() > 1)
+            .count()
+    } else {
+        0
+    };
     let (mut zone_n, mut zone_v) = (0usize, 0.0);
     if let Some(s) = &sim.spray {
         let inside = s.tracker.inside();
@@ -233,6 +258,9 @@ pub fn observe(sim: &Simulation, wall_s: f64, particle_steps_per_s: f64) -> Obse
         pressure_iterations: sim.last.pressure_iterations,
         wall_s,
         particle_steps_per_s,
+        bridges: wet.bridges,
+        bonds: wet.bonds,
+        agglomerates,
     }
 }
 
@@ -250,14 +278,22 @@ mod tests {
             zone_speed: 1.75,
             substeps: 1,
             pressure_iterations: 7,
+            bridges: 4,
+            bonds: 2,
+            agglomerates: 1,
             ..Default::default()
         };
-        let line = row.csv();
-        let back = Observation::parse(&line).expect("its own row");
+        let full = row.csv();
+        let back = Observation::parse(&full).expect("its own row");
         assert_eq!(back.coating_cv, 2.125);
         assert_eq!(back.zone_speed, 1.75);
         assert_eq!(back.in_spray_zone, 3);
+        assert_eq!((back.bridges, back.bonds, back.agglomerates), (4, 2, 1));
         // The layouts before the columns: kept, the new values not recorded.
+        let line = full.rsplitn(4, ',').last().expect("columns");
+        let before_binder = Observation::parse(line).expect("row without the binder");
+        assert_eq!(before_binder.zone_speed, 1.75);
+        assert_eq!(before_binder.bridges, 0);
         let before_speed = line.rsplit_once(',').expect("columns").0;
         let old = Observation::parse(before_speed).expect("row without speed");
         assert!(old.zone_speed.is_nan() && old.coating_cv == 2.125);
@@ -266,7 +302,7 @@ mod tests {
         assert!(older.coating_cv.is_nan() && older.zone_speed.is_nan());
         assert_eq!(
             Observation::HEADER.split(',').count(),
-            line.split(',').count()
+            full.split(',').count()
         );
     }
 }

@@ -54,7 +54,8 @@ fn appended(arrays: &[Array], indent: &str, extra: &[(&str, Vec<i64>)]) -> (Stri
 
 /// The particles as a `.vtp` file: points with id, radius, velocity,
 /// angular velocity, and, with a spray, residence time, passes and
-/// deposited suspension.
+/// deposited suspension; with a binder, the film volume and the
+/// agglomerate (the smallest particle id of its bonded set).
 pub fn particles_vtp(sim: &Simulation) -> Vec<u8> {
     let p = &sim.dem().particles;
     let n = p.len();
@@ -122,6 +123,21 @@ pub fn particles_vtp(sim: &Simulation) -> Vec<u8> {
             name: "film_mass".into(),
             components: 1,
             values: at(&|w| w.film_mass),
+        });
+    }
+    let dem = sim.dem();
+    if let Some(films) = dem.films() {
+        arrays.push(Array {
+            name: "film_volume".into(),
+            components: 1,
+            values: films.to_vec(),
+        });
+        // Each particle's agglomerate: the smallest particle id of its
+        // connected set of bonds (its own id when unbonded).
+        arrays.push(Array {
+            name: "agglomerate".into(),
+            components: 1,
+            values: dem.agglomerates().iter().map(|&l| l as f64).collect(),
         });
     }
     let points = Array {

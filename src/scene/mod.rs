@@ -16,6 +16,7 @@
 //! `../shared/reference/paper-parameters.toml`).
 
 mod apparatus;
+mod binder;
 mod derived;
 mod keys;
 mod parts;
@@ -28,6 +29,7 @@ mod validate_heat;
 mod validate_parts;
 
 pub use apparatus::*;
+pub use binder::*;
 pub use keys::*;
 pub use parts::*;
 pub use physics::*;
@@ -63,6 +65,10 @@ pub struct Scene {
     /// gas temperature and humidity.
     #[serde(default)]
     pub heat: HeatSection,
+    /// The films' liquid as a binder: wet contacts, bonds (`[binder]`;
+    /// absent: dry contacts).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub binder: Option<BinderSection>,
     /// Pouring and settling the batch.
     #[serde(default)]
     pub filling: FillingSection,

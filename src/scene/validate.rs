@@ -45,6 +45,7 @@ impl Scene {
         self.validate_apparatus()?;
         self.validate_spray()?;
         self.validate_heat()?;
+        self.validate_binder()?;
         self.validate_rest()?;
         Ok(())
     }

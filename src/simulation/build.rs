@@ -353,9 +353,16 @@ impl Simulation {
         let Engine::Dem(dem) = std::mem::replace(&mut self.engine, placeholder) else {
             unreachable!("checked: not coupled");
         };
-        let c = Coupling::new(dem, gas, cfg).map_err(|e| SceneError::physics("coupling", e))?;
+        let mut c = Coupling::new(dem, gas, cfg).map_err(|e| SceneError::physics("coupling", e))?;
         if let Some(h) = &mut self.heat {
             h.start(&c.gas);
+        }
+        // The binder wets the contacts from the coupled start (the films
+        // come with the spray).
+        if let Some(w) = wet::wetting(&self.scene)? {
+            c.dem
+                .set_wetting(Some(w))
+                .map_err(|e| SceneError::physics("binder", e))?;
         }
         self.engine = Engine::Coupled(Box::new(c));
         // The stage timers count the coupled run; the settling is apart.

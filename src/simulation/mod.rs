@@ -23,6 +23,9 @@
 
 mod build;
 mod stages;
+mod wet;
+
+pub use wet::{agglomerate_diameters, wetting};
 
 pub use build::contact_model;
 pub use build::{dem_config, pour, tube_zone, tube_zones};

@@ -308,6 +308,8 @@ impl Simulation {
         if !h.exchange_due(self.intervals + 1) {
             return Ok(());
         }
+        // The binder: the DEM's account of the water first (`wet.rs`).
+        let before = wet::films_to_heat(&c.dem, h);
         if let Some(s) = &mut self.spray {
             h.feed_films(&s.deposited)?;
         }
@@ -326,6 +328,9 @@ impl Simulation {
             dt,
         )?;
         h.apply_sources(&mut c.gas);
+        if let Some(before) = before {
+            wet::films_from_heat(&mut c.dem, h, &before)?;
+        }
         if let Some(s) = &mut self.spray {
             for (id, r) in s.refuses.iter_mut().enumerate() {
                 *r = h.covered(id);

@@ -18,7 +18,9 @@
 //! - [`impact`]: a two-body velocity-Verlet harness;
 //! - [`wet`]: liquid bridges: the capillary force (Willett et al. 2000),
 //!   rupture (Lian et al. 1993), lubrication (Adams and Perchard 1985,
-//!   Goldman, Cox and Brenner 1967) and the bridge's liquid.
+//!   Goldman, Cox and Brenner 1967) and the bridge's liquid;
+//! - [`bond`]: solid bridges, the neck a dried bridge leaves, as a
+//!   parallel bond (Potyondy and Cundall 2004) without moments.
 //!
 //! ## Conventions
 //! SI units, f64. The contact normal `n` points from body b to body a; the
@@ -49,6 +51,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod bond;
 pub mod damping;
 pub mod error;
 pub mod impact;

@@ -52,6 +52,9 @@ pub mod grid;
 pub mod impact;
 pub mod particles;
 
-pub use engine::{Dem, DemConfig, DemState, DemTiming, ForceSum, Leaving, Stats, WallHist};
+pub use engine::{
+    Dem, DemConfig, DemState, DemTiming, FILM_FIELD, ForceSum, Leaving, PairLiquid, Solidify,
+    Stats, WallHist, WetStats, Wetting,
+};
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

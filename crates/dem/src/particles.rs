@@ -174,6 +174,15 @@ impl Particles {
         &mut self.fields[id.0]
     }
 
+    /// The positions and radii, and the column's values mutable (a pass
+    /// over a column that reads where the particles are).
+    pub fn geometry_and_values_mut(
+        &mut self,
+        id: FieldId,
+    ) -> (&[Vector3<f64>], &[f64], &mut [f64]) {
+        (&self.position, &self.radius, &mut self.fields[id.0])
+    }
+
     /// Keep the particles `order` names, in that order (`order[new] = old`;
     /// every array and extra column follows). Indices must be in range and
     /// distinct: the engine's re-sorting and removal call it so.

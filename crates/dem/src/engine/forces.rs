@@ -189,51 +189,149 @@ impl KernelVisitor for Forces<'_> {
         // Each run also writes the indices of its pairs with a non-zero
         // output (that act) into its own part of `acting`, and their count,
         // for the sparse sum.
-        let (contacts, acting_total) = d
+        // One run of pairs (`c`), with the wet part of the pass when the
+        // wet contacts are on: each pair's bridge and this step's finding.
+        let wet_cfg = d.wet.as_ref().map(|s| (s.cfg, s.film));
+        let films = wet_cfg.map_or(&[][..], |(_, id)| p.values(id));
+        let rotation = d.cfg.rotation;
+        let run = |c: usize,
+                   out: &mut [PairOut],
+                   hist: &mut [ContactHistory],
+                   live: &mut [bool],
+                   idx: &mut [u32],
+                   n_acting: &mut u32,
+                   wet: Option<(&mut [wet::PairLiquid], &mut [u8], &mut u32)>| {
+            let base = c * PAIR_RUN;
+            let len = out.len();
+            let (pr, hist, live, idx) = (
+                &pairs[base..base + len],
+                &mut hist[..len],
+                &mut live[..len],
+                &mut idx[..len],
+            );
+            let (mut touching, mut na) = (0, 0);
+            match (wet, wet_cfg) {
+                (Some((pw, event, n_events)), Some((w, _))) => {
+                    // Wet: every pair within the liquid's reach is
+                    // evaluated, its dry contact and its liquid.
+                    let far = (25.0 * dt).max(w.reach);
+                    let mut ne = 0;
+                    for m in 0..len {
+                        let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
+                        let ahead = radius[i] + radius[j] + far;
+                        let dist2 = (x[i] - x[j]).norm_squared();
+                        let kin = if dist2 > ahead * ahead {
+                            None
+                        } else {
+                            ContactKinematics::sphere_sphere(&motion(i), &motion(j))
+                        };
+                        let Some(kin) = kin else {
+                            if live[m] {
+                                hist[m] = ContactHistory::default();
+                                out[m] = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+                                live[m] = false;
+                            }
+                            // (A bridge or bond beyond the reach breaks.)
+                            let mut ev = 0;
+                            if pw[m].bridge > 0.0 {
+                                ev |= wet::RUPTURE;
+                            }
+                            if pw[m].bond.holds() {
+                                pw[m].bond = Default::default();
+                                ev |= wet::BROKE;
+                            }
+                            event[m] = ev;
+                            ne += u32::from(ev != 0);
+                            continue;
+                        };
+                        let props =
+                            pair_props(e_pp, g_pp, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+                        let cf = k.evaluate(&props, &kin, &mut hist[m], dt);
+                        let ((f, ta, tb), ev) = wet::pair_liquid(
+                            &w,
+                            &kin,
+                            [radius[i], radius[j]],
+                            props.m_eff,
+                            [films[i], films[j]],
+                            &mut pw[m],
+                            dt,
+                            rotation,
+                        );
+                        out[m] = (cf.force + f, cf.torque_a + ta, cf.torque_b + tb);
+                        event[m] = ev;
+                        ne += u32::from(ev != 0);
+                        touching += usize::from(cf.normal_force > 0.0);
+                        live[m] = true;
+                        let zero = Vector3::zeros();
+                        let acts = out[m].0 != zero || out[m].1 != zero || out[m].2 != zero;
+                        idx[na] = (base + m) as u32;
+                        na += usize::from(acts);
+                    }
+                    *n_events = ne;
+                }
+                _ => {
+                    for m in 0..len {
+                        let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
+                        // Fast path: apart by more than the half step the onset
+                        // impulse looks ahead (a relative speed of up to 50 m/s).
+                        let ahead = radius[i] + radius[j] + 25.0 * dt;
+                        let dist2 = (x[i] - x[j]).norm_squared();
+                        if dist2 > ahead * ahead || idle(i, j, dist2) {
+                            if live[m] {
+                                hist[m] = ContactHistory::default();
+                                out[m] = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+                                live[m] = false;
+                            }
+                        } else {
+                            let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
+                            touching += touches;
+                            live[m] = true;
+                            // (The touching pairs act, and an approaching
+                            // pair's onset impulse may. Written always, kept
+                            // when it acts: no branch.)
+                            idx[na] = (base + m) as u32;
+                            na += usize::from(acts);
+                        }
+                    }
+                }
+            }
+            *n_acting = na as u32;
+            (touching, na)
+        };
+        let add = |a: (usize, usize), b: (usize, usize)| (a.0 + b.0, a.1 + b.1);
+        let runs = d
             .pair_out
             .par_chunks_mut(PAIR_RUN)
             .zip(d.hist.par_chunks_mut(PAIR_RUN))
             .zip(d.pair_live.par_chunks_mut(PAIR_RUN))
             .zip(d.acting.par_chunks_mut(PAIR_RUN))
             .zip(d.run_acting.par_iter_mut())
-            .enumerate()
-            .map(|(c, ((((out, hist), live), idx), n_acting))| {
-                let base = c * PAIR_RUN;
-                let len = out.len();
-                let (pr, hist, live, idx) = (
-                    &pairs[base..base + len],
-                    &mut hist[..len],
-                    &mut live[..len],
-                    &mut idx[..len],
-                );
-                let (mut touching, mut na) = (0, 0);
-                for m in 0..len {
-                    let (i, j) = (pr[m].0 as usize, pr[m].1 as usize);
-                    // Fast path: apart by more than the half step the onset
-                    // impulse looks ahead (a relative speed of up to 50 m/s).
-                    let ahead = radius[i] + radius[j] + 25.0 * dt;
-                    let dist2 = (x[i] - x[j]).norm_squared();
-                    if dist2 > ahead * ahead || idle(i, j, dist2) {
-                        if live[m] {
-                            hist[m] = ContactHistory::default();
-                            out[m] = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
-                            live[m] = false;
-                        }
-                    } else {
-                        let (touches, acts) = near(i, j, &mut out[m], &mut hist[m]);
-                        touching += touches;
-                        live[m] = true;
-                        // (The touching pairs act, and an approaching
-                        // pair's onset impulse may. Written always, kept
-                        // when it acts: no branch.)
-                        idx[na] = (base + m) as u32;
-                        na += usize::from(acts);
-                    }
-                }
-                *n_acting = na as u32;
-                (touching, na)
-            })
-            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+            .enumerate();
+        let (contacts, acting_total) = match d.wet.as_mut() {
+            None => runs
+                .map(|(c, ((((out, hist), live), idx), n_acting))| {
+                    run(c, out, hist, live, idx, n_acting, None)
+                })
+                .reduce(|| (0, 0), add),
+            Some(s) => runs
+                .zip(s.pair.par_chunks_mut(PAIR_RUN))
+                .zip(s.event.par_chunks_mut(PAIR_RUN))
+                .zip(s.run_events.par_iter_mut())
+                .map(
+                    |((((c, ((((out, hist), live), idx), n_acting)), pw), event), n_events)| {
+                        run(
+                            c,
+                            out,
+                            hist,
+                            live,
+                            idx,
+                            n_acting,
+                            Some((pw, event, n_events)),
+                        )
+                    },
+                )
+                .reduce(|| (0, 0), add),
+        };
         let t1 = std::time::Instant::now();
         // Walls: per particle, histories matched by (wall, feature).
         let walls = &d.walls;
@@ -389,6 +487,9 @@ impl KernelVisitor for Forces<'_> {
         // gathering every listed pair's output per particle, or, with few
         // pairs acting (a fluidized bed), by adding those alone. Both add
         // the same non-zero terms in the same order.
+        // The bridges formed and broken in the pair pass (the pairs'
+        // outputs are this step's already).
+        d.apply_liquid_events();
         let sparse = match d.force_sum {
             ForceSum::Auto => {
                 acting_total * rayon::current_num_threads() <= SPARSE_SUM_RATIO * d.pairs.len()

@@ -7,7 +7,7 @@ use super::*;
 impl Dem {
     pub(super) fn rebuild(&mut self) {
         let p = &self.particles;
-        let new = self.grid.pairs(&p.position, &p.radius, self.cfg.skin);
+        let new = self.grid.pairs(&p.position, &p.radius, self.list_reach());
         // Carry histories over by pair (both lists are sorted).
         let mut hist = vec![ContactHistory::default(); new.len()];
         let mut k = 0;
@@ -19,6 +19,7 @@ impl Dem {
                 hist[m] = self.hist[k];
             }
         }
+        self.carry_bridges(&new);
         self.install_pairs(new, hist);
         self.x_build = self.particles.position.clone();
         self.build_wall_candidates();

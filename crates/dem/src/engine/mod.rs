@@ -45,6 +45,9 @@ mod lists;
 mod order;
 mod replace;
 mod stepping;
+mod wet;
+
+pub use wet::{FILM_FIELD, PairLiquid, Solidify, WetStats, Wetting};
 
 /// What the engine does with a particle that leaves the domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -251,6 +254,8 @@ pub struct Dem {
     time: f64,
     last_order: Option<Vec<usize>>,
     timing: DemTiming,
+    /// The wet contacts, when on (`wet.rs`).
+    wet: Option<wet::WetState>,
 }
 
 fn pair_props(e: f64, g: f64, ra: f64, rb: f64, ma: f64, mb: f64) -> PairProperties {
@@ -352,6 +357,7 @@ impl Dem {
             time: 0.0,
             last_order: None,
             timing: DemTiming::default(),
+            wet: None,
         };
         dem.check_bounds()?;
         dem.rebuild();

@@ -61,6 +61,7 @@ impl Dem {
         for (new, &old) in order.iter().enumerate() {
             new_of[old] = new as u32;
         }
+        let bridges = self.renamed_bridges(&new_of);
         self.particles.gather(order);
         self.wall_hist = order
             .iter()
@@ -92,6 +93,7 @@ impl Dem {
         carried.sort_unstable_by_key(|c| c.0);
         self.pairs = carried.iter().map(|c| c.0).collect();
         self.hist = carried.into_iter().map(|c| c.1).collect();
+        self.lay_bridges(&bridges);
         self.rebuild();
     }
 }

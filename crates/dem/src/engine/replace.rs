@@ -38,6 +38,13 @@ impl Dem {
         previous: Option<&[Option<u32>]>,
     ) -> Result<(), DemError> {
         let n = particles.len();
+        if self.wet.is_some() {
+            return Err(DemError::InvalidParameter {
+                name: "wetting",
+                value: 1.0,
+                expected: "off for an engine whose particles are replaced (ranks do not carry bridges)",
+            });
+        }
         if wall_histories.len() != n {
             return Err(DemError::InvalidParameter {
                 name: "wall_histories",
@@ -204,6 +211,8 @@ impl Dem {
         order: Option<Vec<usize>>,
     ) {
         let n = self.particles.len();
+        // (Bridges, if any, go back to the films: the lists are dropped.)
+        self.carry_bridges(&[]);
         self.install_pairs(Vec::new(), Vec::new());
         self.wall_hist.clear();
         self.wall_hist.resize(n, WallHist::new());

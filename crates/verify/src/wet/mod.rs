@@ -12,7 +12,11 @@
 //! - `wet-restitution` (`restitution.rs`): a particle through a viscous
 //!   film onto a wall, integrated, against the lubrication's closed form
 //!   and Ennis's critical Stokes number.
+//! - `bridge-liquid-balance` (`balance.rs`): the liquid of the DEM
+//!   engine's films and bridges in a shaken wet bed, conserved through
+//!   formation, rupture and drying.
 
+mod balance;
 mod restitution;
 mod young_laplace;
 
@@ -29,6 +33,7 @@ pub fn cases() -> Vec<Case> {
             sweep: None,
         },
         restitution::case(),
+        balance::case(),
     ]
 }
 

@@ -1,0 +1,72 @@
+//! The binder's part of a checkpoint: the bridges and bonds of the DEM's
+//! wet contacts by the particle ids of their pairs, and the counters,
+//! after the heat state (a scene without a binder writes none).
+
+use bytes::{ReadError, Reader, Writer};
+use granflow_contact::bond::Bond;
+use granflow_dem::{Dem, PairLiquid, WetStats, Wetting};
+
+use super::*;
+
+pub(super) fn write(w: &mut Writer, dem: &Dem) {
+    let ids = &dem.particles.id;
+    let pairs = dem.pair_liquid();
+    w.len(pairs.len());
+    for (i, j, p) in pairs {
+        w.u64(ids[i as usize]);
+        w.u64(ids[j as usize]);
+        w.f64(p.bridge);
+        w.f64(p.formed);
+        w.f64(p.bond.radius);
+        w.f64(p.bond.rest);
+        w.vec3(&p.bond.shear);
+    }
+    let s = dem.wet_stats();
+    for v in [s.formed, s.ruptured, s.bonded, s.bonds_broken] {
+        w.u64(v);
+    }
+    w.f64(s.removed);
+}
+
+/// The bridges and bonds read into `dem` (restored from the same
+/// checkpoint, its lists as they were), the wet contacts on with
+/// `wetting`; a checkpoint without them (written before the binder was
+/// given) leaves the contacts wet and no bridge.
+pub(super) fn read(r: &mut Reader, dem: &mut Dem, wetting: Wetting) -> Result<(), ReadError> {
+    let mut pairs = Vec::new();
+    let mut stats = WetStats::default();
+    if !r.at_end() {
+        let n = r.len(72, "bridges")?;
+        let ids = &dem.particles.id;
+        let mut index = std::collections::HashMap::with_capacity(ids.len());
+        for (k, &id) in ids.iter().enumerate() {
+            index.insert(id, k as u32);
+        }
+        for _ in 0..n {
+            let (a, b) = (r.u64("bridge particle")?, r.u64("bridge particle")?);
+            let (Some(&i), Some(&j)) = (index.get(&a), index.get(&b)) else {
+                return Err(ReadError(format!(
+                    "a bridge of particles {a} and {b}, not in the batch"
+                )));
+            };
+            let p = PairLiquid {
+                bridge: r.f64("bridge volume")?,
+                formed: r.f64("bridge volume formed")?,
+                bond: Bond {
+                    radius: r.f64("bond radius")?,
+                    rest: r.f64("bond rest distance")?,
+                    shear: r.vec3("bond shear")?,
+                },
+            };
+            pairs.push((i.min(j), i.max(j), p));
+        }
+        pairs.sort_unstable_by_key(|p| (p.0, p.1));
+        stats.formed = r.u64("bridges formed")?;
+        stats.ruptured = r.u64("bridges broken")?;
+        stats.bonded = r.u64("bonds made")?;
+        stats.bonds_broken = r.u64("bonds broken")?;
+        stats.removed = r.f64("liquid removed")?;
+    }
+    dem.restore_wetting(wetting, &pairs, stats)
+        .map_err(|e| ReadError(e.to_string()))
+}
