@@ -3,9 +3,9 @@
 //! connected sets of bonds (`granflow-dem`'s `Dem::agglomerates`), each
 //! sized by the diameter of a sphere of its primaries' volume; the classes
 //! double in volume from the smallest primary (`d_0 2^(k/3)` to `d_0
-//! 2^((k+1)/3)`), so that a class of equal primaries holds one count of
-//! them up to its second (k = 0: singles; 1: pairs; 2: three and four
-//! ...). One row per time and non-empty class: its bounds, its number
+//! 2^((k+1)/3)`): of equal primaries, class `k` holds the agglomerates
+//! of `2^k` to `2^(k+1) - 1` of them (0: single particles; 1: two and
+//! three; 2: four to seven ...). One row per time and non-empty class: its bounds, its number
 //! of agglomerates and their number and mass (volume) fractions.
 
 use crate::simulation::{Simulation, agglomerate_diameters};
@@ -62,4 +62,122 @@ pub fn rows(sim: &Simulation) -> Vec<String> {
 /// The time of a row (its first column).
 pub fn time_of(row: &str) -> Option<f64> {
     row.split(',').next()?.trim().parse().ok()
+}
+
+/// The distribution's summary at the end of a run with a binder: the
+/// agglomerates of two or more particles, the fraction of the particles
+/// in them, and the mass-weighted percentiles of the size (the diameter
+/// at which 10, 50 and 90 % of the mass lies in smaller agglomerates,
+/// single particles included) with the span `(d90 - d10) / d50`.
+pub fn summary(sim: &Simulation) -> Option<serde_json::Value> {
+    let dem = sim.dem();
+    dem.wetting()?;
+    let mut d = agglomerate_diameters(dem);
+    let n = dem.particles.len();
+    let d_min = 2.0
+        * dem
+            .particles
+            .radius
+            .iter()
+            .cloned()
+            .fold(f64::INFINITY, f64::min);
+    // An agglomerate of two or more is larger than the largest particle.
+    let d_max = 2.0 * dem.particles.radius.iter().cloned().fold(0.0, f64::max);
+    let groups = d.iter().filter(|&&x| x > d_max * (1.0 + 1e-9)).count();
+    d.sort_unstable_by(f64::total_cmp);
+    let total: f64 = d.iter().map(|x| x * x * x).sum();
+    let at = |q: f64| {
+        let mut acc = 0.0;
+        for &x in &d {
+            acc += x * x * x;
+            if acc >= q * total {
+                return x;
+            }
+        }
+        d.last().copied().unwrap_or(0.0)
+    };
+    let (d10, d50, d90) = (at(0.1), at(0.5), at(0.9));
+    Some(serde_json::json!({
+        "agglomerates": groups,
+        "particles_in_agglomerates_fraction": 1.0 - (d.len() - groups) as f64 / n.max(1) as f64,
+        "bonds": dem.wet_stats().bonds,
+        "bridges": dem.wet_stats().bridges,
+        "smallest_particle_m": d_min,
+        "mass_d10_m": d10,
+        "mass_d50_m": d50,
+        "mass_d90_m": d90,
+        "mass_span": if d50 > 0.0 { (d90 - d10) / d50 } else { 0.0 },
+    }))
+}
+
+/// `psd.png`, as the seed paper's Fig. 9: the mass fraction in each size
+/// class at the last time of `rows` (bars), and at the first (outline),
+/// over the class's diameters (mm).
+pub fn psd_png(path: &std::path::Path, title: &str, rows: &[String]) -> Result<(), String> {
+    use plotters::prelude::*;
+    let parsed: Vec<(f64, f64, f64, f64)> = rows
+        .iter()
+        .filter_map(|r| {
+            let v: Vec<f64> = r.split(',').filter_map(|x| x.trim().parse().ok()).collect();
+            (v.len() == 7).then(|| (v[0], v[2], v[3], v[6]))
+        })
+        .collect();
+    let (Some(first), Some(last)) = (parsed.first(), parsed.last()) else {
+        return Ok(());
+    };
+    let at = |t: f64| -> Vec<(f64, f64, f64)> {
+        parsed
+            .iter()
+            .filter(|r| r.0 == t)
+            .map(|r| (r.1 * 1e3, r.2 * 1e3, r.3))
+            .collect()
+    };
+    let (start, end) = (at(first.0), at(last.0));
+    super::plot::font()?;
+    let tmp = path.with_extension("tmp.png");
+    {
+        let root = BitMapBackend::new(&tmp, (900, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let x_lo = end
+            .iter()
+            .chain(&start)
+            .map(|c| c.0)
+            .fold(f64::INFINITY, f64::min);
+        let x_hi = end.iter().chain(&start).map(|c| c.1).fold(0.0, f64::max);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.9 * x_lo..1.05 * x_hi, 0.0..1.05)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc("agglomerate diameter (mm, volume-equivalent)")
+            .y_desc("mass fraction")
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(
+                end.iter().map(|&(lo, hi, f)| {
+                    Rectangle::new([(lo, 0.0), (hi, f)], BLUE.mix(0.6).filled())
+                }),
+            )
+            .map_err(|e| e.to_string())?
+            .label(format!("t = {:.3} s", last.0))
+            .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], BLUE.mix(0.6).filled()));
+        chart
+            .draw_series(
+                start.iter().map(|&(lo, hi, f)| {
+                    Rectangle::new([(lo, 0.0), (hi, f)], BLACK.stroke_width(2))
+                }),
+            )
+            .map_err(|e| e.to_string())?
+            .label(format!("t = {:.3} s", first.0))
+            .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], BLACK.stroke_width(2)));
+        super::plot::legend(&mut chart)?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    std::fs::rename(&tmp, path).map_err(|e| e.to_string())
 }

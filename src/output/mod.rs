@@ -432,6 +432,20 @@ impl Output {
                 message: e,
             })?;
         }
+        if let Some(a) = agglomerates::summary(sim) {
+            summary.insert("agglomeration".into(), a);
+            if sim.scene.output.plots && !self.agglomerates.is_empty() {
+                agglomerates::psd_png(
+                    &self.dir.join("psd.png"),
+                    &format!("{}: agglomerate sizes", sim.scene.scene.name),
+                    &self.agglomerates,
+                )
+                .map_err(|e| SceneError::Io {
+                    file: "psd.png".into(),
+                    message: e,
+                })?;
+            }
+        }
         let v = Value::Object(summary);
         let text = serde_json::to_string_pretty(&v).unwrap_or_default();
         self.write("summary.json", text.as_bytes())?;

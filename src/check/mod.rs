@@ -9,6 +9,8 @@
 //! their unit tests, are to move to a `check/coarse.rs` of their own, a
 //! split not yet made.)
 
+mod binder;
+
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
@@ -77,6 +79,7 @@ pub fn check(scene: &Scene, probe: bool, checkpoint: Option<&Path>) -> Result<St
     if scene.heat.enabled {
         heat_section(scene, &mut o);
     }
+    binder::binder_section(scene, &mut o)?;
     mesh_section(scene, &app, &mut o);
     memory_section(scene, &app, &mut o)?;
     let steps = (scene.scene.startup + scene.scene.duration) / scene.scene.dem_dt;
