@@ -71,6 +71,26 @@ fn bridges_form_and_the_balances_still_close() {
     );
     let rows = granflow::output::agglomerates::rows(&s);
     assert!(!rows.is_empty());
+    // The coalescence counted: events where bonds joined agglomerates,
+    // and the population balance beyond the run keeps the particles.
+    let est = s.coalescence.as_ref().expect("bonds count coalescence");
+    assert!(est.total_events() > 0 && est.exposure.iter().sum::<f64>() > 0.0);
+    let (kernel, ext, summary) = granflow::output::agglomerates::extend(&s).expect("extended");
+    assert!(kernel.lines().count() > 1 && !ext.is_empty());
+    let last_time = ext
+        .last()
+        .and_then(|r| granflow::output::agglomerates::time_of(r))
+        .unwrap();
+    let numbers: f64 = ext
+        .iter()
+        .filter(|r| granflow::output::agglomerates::time_of(r) == Some(last_time))
+        .map(|r| r.split(',').nth(6).unwrap().parse::<f64>().unwrap())
+        .sum();
+    assert!(
+        (numbers - 1.0).abs() < 1e-6,
+        "mass fractions sum to {numbers}"
+    );
+    assert_eq!(summary["process_time_s"], 600.0);
 }
 
 #[test]
@@ -94,6 +114,7 @@ fn a_restart_continues_bridges_and_bonds_bit_for_bit() {
     );
     assert_eq!(a.dem().pair_liquid(), b.dem().pair_liquid());
     assert_eq!(a.dem().wet_stats(), b.dem().wet_stats());
+    assert_eq!(a.coalescence, b.coalescence);
     assert!(a.dem().wet_stats().bonds + a.dem().wet_stats().bridges > 0);
 }
 

@@ -124,7 +124,7 @@ pub fn to_bytes(sim: &Simulation) -> Vec<u8> {
             // The binder's bridges and bonds after it (a scene without
             // a binder writes none: the format as before).
             if sim.dem().wetting().is_some() {
-                wet::write(&mut w, sim.dem());
+                wet::write(&mut w, sim.dem(), sim.coalescence.as_ref());
             }
         }
         _ => w.u8(0),
@@ -414,8 +414,16 @@ fn restore(
                     if let (Engine::Coupled(c), Some(wetting)) =
                         (&mut sim.engine, crate::simulation::wetting(&scene)?)
                     {
-                        wet::read(&mut hr, &mut c.dem, wetting)
+                        let counted = wet::read(&mut hr, &mut c.dem, wetting)
                             .map_err(|e| SceneError::physics("binder (restoring)", e.0))?;
+                        if scene.binder.as_ref().is_some_and(|b| b.bonds.is_some()) {
+                            sim.coalescence = Some(counted.unwrap_or_else(|| {
+                                granflow_pbe::KernelEstimate::new(
+                                    crate::simulation::COALESCENCE_CLASSES,
+                                )
+                                .expect("16 classes")
+                            }));
+                        }
                     }
                     if hr.position() != heat_state.len() {
                         return Err(SceneError::physics(

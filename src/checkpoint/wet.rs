@@ -5,10 +5,11 @@
 use bytes::{ReadError, Reader, Writer};
 use granflow_contact::bond::Bond;
 use granflow_dem::{Dem, PairLiquid, WetStats, Wetting};
+use granflow_pbe::KernelEstimate;
 
 use super::*;
 
-pub(super) fn write(w: &mut Writer, dem: &Dem) {
+pub(super) fn write(w: &mut Writer, dem: &Dem, coalescence: Option<&KernelEstimate>) {
     let ids = &dem.particles.id;
     let pairs = dem.pair_liquid();
     w.len(pairs.len());
@@ -26,15 +27,30 @@ pub(super) fn write(w: &mut Writer, dem: &Dem) {
         w.u64(v);
     }
     w.f64(s.removed);
+    // The coalescence kernel counted so far (classes 0 without bonds).
+    match coalescence {
+        Some(e) => {
+            w.len(e.classes());
+            w.u64s(&e.events);
+            w.f64s(&e.exposure);
+        }
+        None => w.len(0),
+    }
 }
 
 /// The bridges and bonds read into `dem` (restored from the same
 /// checkpoint, its lists as they were), the wet contacts on with
-/// `wetting`; a checkpoint without them (written before the binder was
+/// `wetting`, and the coalescence kernel counted so far (`None` for none
+/// written); a checkpoint without them (written before the binder was
 /// given) leaves the contacts wet and no bridge.
-pub(super) fn read(r: &mut Reader, dem: &mut Dem, wetting: Wetting) -> Result<(), ReadError> {
+pub(super) fn read(
+    r: &mut Reader,
+    dem: &mut Dem,
+    wetting: Wetting,
+) -> Result<Option<KernelEstimate>, ReadError> {
     let mut pairs = Vec::new();
     let mut stats = WetStats::default();
+    let mut estimate = None;
     if !r.at_end() {
         let n = r.len(72, "bridges")?;
         let ids = &dem.particles.id;
@@ -66,7 +82,22 @@ pub(super) fn read(r: &mut Reader, dem: &mut Dem, wetting: Wetting) -> Result<()
         stats.bonded = r.u64("bonds made")?;
         stats.bonds_broken = r.u64("bonds broken")?;
         stats.removed = r.f64("liquid removed")?;
+        let k = r.len(16, "coalescence classes")?;
+        if k > 0 {
+            let mut e = KernelEstimate::new(k).map_err(|e| ReadError(e.to_string()))?;
+            let (events, exposure) = (r.u64s("coalescence events")?, r.f64s("exposures")?);
+            if events.len() != k * k || exposure.len() != k * k {
+                return Err(ReadError(format!(
+                    "a coalescence kernel of {k} classes with {} events",
+                    events.len()
+                )));
+            }
+            e.events = events;
+            e.exposure = exposure;
+            estimate = Some(e);
+        }
     }
     dem.restore_wetting(wetting, &pairs, stats)
-        .map_err(|e| ReadError(e.to_string()))
+        .map_err(|e| ReadError(e.to_string()))?;
+    Ok(estimate)
 }

@@ -19,7 +19,6 @@ pub fn rows(sim: &Simulation) -> Vec<String> {
     if dem.wetting().is_none() {
         return Vec::new();
     }
-    let d = agglomerate_diameters(dem);
     let d0 = dem
         .particles
         .radius
@@ -27,17 +26,21 @@ pub fn rows(sim: &Simulation) -> Vec<String> {
         .cloned()
         .fold(f64::INFINITY, f64::min)
         * 2.0;
+    class_rows(sim.time, &agglomerate_diameters(dem), d0)
+}
+
+/// The rows at `time` of the agglomerates of diameters `d` over the
+/// classes from the smallest primary's `d0`.
+fn class_rows(time: f64, d: &[f64], d0: f64) -> Vec<String> {
     if d.is_empty() || !d0.is_finite() {
         return Vec::new();
     }
-    // The class of a diameter: the volume ratio's base-2 logarithm, a
-    // hair (1e-9) below so that a whole number of primaries lands in its
-    // own class despite rounding.
-    let class = |x: f64| (3.0 * (x / d0).log2() + 1e-9).floor().max(0.0) as usize;
+    let v0 = d0 * d0 * d0;
+    let class = |x: f64| granflow_pbe::classes::of(x * x * x, v0);
     let k_max = d.iter().map(|&x| class(x)).max().unwrap_or(0);
     let mut number = vec![0usize; k_max + 1];
     let mut volume = vec![0.0f64; k_max + 1];
-    for &x in &d {
+    for &x in d {
         let k = class(x);
         number[k] += 1;
         volume[k] += x * x * x;
@@ -46,11 +49,9 @@ pub fn rows(sim: &Simulation) -> Vec<String> {
     (0..=k_max)
         .filter(|&k| number[k] > 0)
         .map(|k| {
-            let lo = d0 * 2f64.powf(k as f64 / 3.0);
-            let hi = d0 * 2f64.powf((k + 1) as f64 / 3.0);
+            let (lo, hi) = granflow_pbe::classes::diameters(k, d0);
             format!(
-                "{:.6},{k},{lo:.6e},{hi:.6e},{},{:.6e},{:.6e}",
-                sim.time,
+                "{time:.6},{k},{lo:.6e},{hi:.6e},{},{:.6e},{:.6e}",
                 number[k],
                 number[k] as f64 / n_all,
                 volume[k] / v_all
@@ -72,7 +73,7 @@ pub fn time_of(row: &str) -> Option<f64> {
 pub fn summary(sim: &Simulation) -> Option<serde_json::Value> {
     let dem = sim.dem();
     dem.wetting()?;
-    let mut d = agglomerate_diameters(dem);
+    let d = agglomerate_diameters(dem);
     let n = dem.particles.len();
     let d_min = 2.0
         * dem
@@ -84,19 +85,7 @@ pub fn summary(sim: &Simulation) -> Option<serde_json::Value> {
     // An agglomerate of two or more is larger than the largest particle.
     let d_max = 2.0 * dem.particles.radius.iter().cloned().fold(0.0, f64::max);
     let groups = d.iter().filter(|&&x| x > d_max * (1.0 + 1e-9)).count();
-    d.sort_unstable_by(f64::total_cmp);
-    let total: f64 = d.iter().map(|x| x * x * x).sum();
-    let at = |q: f64| {
-        let mut acc = 0.0;
-        for &x in &d {
-            acc += x * x * x;
-            if acc >= q * total {
-                return x;
-            }
-        }
-        d.last().copied().unwrap_or(0.0)
-    };
-    let (d10, d50, d90) = (at(0.1), at(0.5), at(0.9));
+    let (d10, d50, d90) = percentiles(&d);
     Some(serde_json::json!({
         "agglomerates": groups,
         "particles_in_agglomerates_fraction": 1.0 - (d.len() - groups) as f64 / n.max(1) as f64,
@@ -110,18 +99,37 @@ pub fn summary(sim: &Simulation) -> Option<serde_json::Value> {
     }))
 }
 
-/// `psd.png`, as the seed paper's Fig. 9: the mass fraction in each size
-/// class at the last time of `rows` (bars), and at the first (outline),
-/// over the class's diameters (mm).
-pub fn psd_png(path: &std::path::Path, title: &str, rows: &[String]) -> Result<(), String> {
-    use plotters::prelude::*;
-    let parsed: Vec<(f64, f64, f64, f64)> = rows
-        .iter()
+/// The rows as `(time, d_low, d_high, mass fraction)`.
+fn parse(rows: &[String]) -> Vec<(f64, f64, f64, f64)> {
+    rows.iter()
         .filter_map(|r| {
             let v: Vec<f64> = r.split(',').filter_map(|x| x.trim().parse().ok()).collect();
             (v.len() == 7).then(|| (v[0], v[2], v[3], v[6]))
         })
-        .collect();
+        .collect()
+}
+
+/// `psd.png`, as the seed paper's Fig. 9: the mass fraction in each size
+/// class at the last time of `rows` (bars), and at the first (outline),
+/// over the class's diameters (mm); with the population balance's
+/// `extended` rows, their last time too (red outline).
+pub fn psd_png(
+    path: &std::path::Path,
+    title: &str,
+    rows: &[String],
+    extended: &[String],
+) -> Result<(), String> {
+    use plotters::prelude::*;
+    let parsed = parse(rows);
+    let ext = parse(extended);
+    let ext_end: Vec<(f64, f64, f64)> = match ext.last() {
+        Some(l) => ext
+            .iter()
+            .filter(|r| r.0 == l.0)
+            .map(|r| (r.1 * 1e3, r.2 * 1e3, r.3))
+            .collect(),
+        None => Vec::new(),
+    };
     let (Some(first), Some(last)) = (parsed.first(), parsed.last()) else {
         return Ok(());
     };
@@ -176,8 +184,120 @@ pub fn psd_png(path: &std::path::Path, title: &str, rows: &[String]) -> Result<(
             .map_err(|e| e.to_string())?
             .label(format!("t = {:.3} s", first.0))
             .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], BLACK.stroke_width(2)));
+        if let Some(l) = ext.last() {
+            chart
+                .draw_series(
+                    ext_end.iter().map(|&(lo, hi, f)| {
+                        Rectangle::new([(lo, 0.0), (hi, f)], RED.stroke_width(2))
+                    }),
+                )
+                .map_err(|e| e.to_string())?
+                .label(format!("t = {:.0} s (population balance)", l.0))
+                .legend(|(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + 16, y + 6)], RED.stroke_width(2))
+                });
+        }
         super::plot::legend(&mut chart)?;
         root.present().map_err(|e| e.to_string())?;
     }
     std::fs::rename(&tmp, path).map_err(|e| e.to_string())
+}
+
+/// Events a pair of classes needs for its own kernel value (fewer: the
+/// pooled mean).
+pub const MIN_EVENTS: u64 = 5;
+
+/// The population balance beyond the run: the agglomerates at the run's
+/// end coalescing with the kernel the run counted
+/// ([`crate::simulation::Simulation::coalescence`]) for `binder.process_time`,
+/// seeded by `scene.seed`. Returns `kernel.csv`, the `agglomerates.csv`
+/// rows of ten times over the process time (time from the run's start,
+/// the run's end plus the process time so far), and the summary (the
+/// final sizes' percentiles as [`summary`], the events, the kernel's
+/// counted events). `None` without bonds.
+pub fn extend(sim: &Simulation) -> Option<(String, Vec<String>, serde_json::Value)> {
+    let est = sim.coalescence.as_ref()?;
+    let process = sim.scene.binder.as_ref()?.process_time;
+    let dem = sim.dem();
+    let d = agglomerate_diameters(dem);
+    let d0 = 2.0
+        * dem
+            .particles
+            .radius
+            .iter()
+            .cloned()
+            .fold(f64::INFINITY, f64::min);
+    let v = |d: f64| std::f64::consts::PI / 6.0 * d * d * d;
+    let kernel = est.kernel(MIN_EVENTS);
+    let mut csv =
+        String::from("class_a,class_b,d_a_low_m,d_b_low_m,events,exposure_s,beta_per_s,source\n");
+    for a in 0..est.classes() {
+        for b in a..est.classes() {
+            let m = a * est.classes() + b;
+            if est.exposure[m] == 0.0 && est.events[m] == 0 {
+                continue;
+            }
+            csv.push_str(&format!(
+                "{a},{b},{:.6e},{:.6e},{},{:.6e},{:.6e},{:?}\n",
+                granflow_pbe::classes::diameters(a, d0).0,
+                granflow_pbe::classes::diameters(b, d0).0,
+                est.events[m],
+                est.exposure[m],
+                kernel.beta(a, b),
+                kernel.source(a, b)
+            ));
+        }
+    }
+    let mut pop = granflow_pbe::Population::new(
+        d.iter().map(|&x| v(x)).collect(),
+        v(d0),
+        sim.scene.scene.seed,
+    )
+    .ok()?;
+    let mut rows = Vec::new();
+    for k in 1..=10 {
+        let t = process * k as f64 / 10.0;
+        pop.run(&kernel, t);
+        let dd: Vec<f64> = pop
+            .volumes()
+            .iter()
+            .map(|&x| (6.0 * x / std::f64::consts::PI).cbrt())
+            .collect();
+        rows.extend(class_rows(sim.time + t, &dd, d0));
+    }
+    let dd: Vec<f64> = pop
+        .volumes()
+        .iter()
+        .map(|&x| (6.0 * x / std::f64::consts::PI).cbrt())
+        .collect();
+    let (d10, d50, d90) = percentiles(&dd);
+    let summary = serde_json::json!({
+        "process_time_s": process,
+        "events": pop.events(),
+        "kernel_events": est.total_events(),
+        "agglomerates": dd.iter().filter(|&&x| x > d0 * (1.0 + 1e-9)).count(),
+        "mass_d10_m": d10,
+        "mass_d50_m": d50,
+        "mass_d90_m": d90,
+        "mass_span": if d50 > 0.0 { (d90 - d10) / d50 } else { 0.0 },
+    });
+    Some((csv, rows, summary))
+}
+
+/// The mass-weighted 10, 50 and 90 % diameters of `d`.
+fn percentiles(d: &[f64]) -> (f64, f64, f64) {
+    let mut d = d.to_vec();
+    d.sort_unstable_by(f64::total_cmp);
+    let total: f64 = d.iter().map(|x| x * x * x).sum();
+    let at = |q: f64| {
+        let mut acc = 0.0;
+        for &x in &d {
+            acc += x * x * x;
+            if acc >= q * total {
+                return x;
+            }
+        }
+        d.last().copied().unwrap_or(0.0)
+    };
+    (at(0.1), at(0.5), at(0.9))
 }

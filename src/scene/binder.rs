@@ -32,6 +32,11 @@ pub struct BinderSection {
     /// Solid bridges, when given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bonds: Option<BondSection>,
+    /// The process time (s) the population balance extends the
+    /// agglomerate sizes to, with the kernel the run counted (with bonds;
+    /// default 10 min).
+    #[serde(default = "d_process_time")]
+    pub process_time: f64,
 }
 
 /// Dried bridges as bonds of the suspension's solids
@@ -69,6 +74,9 @@ fn d_viscosity() -> f64 {
 }
 fn d_asperities() -> f64 {
     1e-5
+}
+fn d_process_time() -> f64 {
+    600.0
 }
 fn d_poisson() -> f64 {
     0.25
@@ -150,6 +158,7 @@ impl Scene {
             return Ok(());
         };
         b.binder()?;
+        above("binder.process_time", b.process_time, 0.0, 1e6, "s")?;
         if !self.heat.enabled {
             return Err(SceneError::value(
                 "binder",

@@ -225,6 +225,7 @@ impl Simulation {
             dem_steps: 0,
             intervals: 0,
             last: IntervalState::default(),
+            coalescence: None,
             pos_by_id: vec![Vector3::zeros(); n],
             radius_by_id: vec![0.0; n],
             slot_by_id: Vec::new(),
@@ -363,6 +364,9 @@ impl Simulation {
             c.dem
                 .set_wetting(Some(w))
                 .map_err(|e| SceneError::physics("binder", e))?;
+            if w.solidify.is_some() {
+                self.coalescence = Some(wet::new_estimate());
+            }
         }
         self.engine = Engine::Coupled(Box::new(c));
         // The stage timers count the coupled run; the settling is apart.

@@ -308,8 +308,11 @@ impl Simulation {
         if !h.exchange_due(self.intervals + 1) {
             return Ok(());
         }
-        // The binder: the DEM's account of the water first (`wet.rs`).
+        // The binder: the DEM's account of the water first (`wet.rs`),
+        // and the agglomerates before the drying's new bonds.
         let before = wet::films_to_heat(&c.dem, h);
+        let groups = self.coalescence.as_ref().map(|_| wet::groups(&c.dem));
+        let bonded = c.dem.wet_stats().bonded;
         if let Some(s) = &mut self.spray {
             h.feed_films(&s.deposited)?;
         }
@@ -330,6 +333,9 @@ impl Simulation {
         h.apply_sources(&mut c.gas);
         if let Some(before) = before {
             wet::films_from_heat(&mut c.dem, h, &before)?;
+        }
+        if let (Some(est), Some(groups)) = (&mut self.coalescence, groups) {
+            wet::count_coalescence(est, &c.dem, &groups, bonded, dt);
         }
         if let Some(s) = &mut self.spray {
             for (id, r) in s.refuses.iter_mut().enumerate() {

@@ -18,6 +18,7 @@
 //!    whose water rose gets the rise on its film.
 
 use granflow_dem::{Dem, Solidify, Wetting};
+use granflow_pbe::{KernelEstimate, classes};
 use granflow_psychro::FilmParams;
 
 use crate::error::SceneError;
@@ -144,4 +145,81 @@ pub fn agglomerate_diameters(dem: &Dem) -> Vec<f64> {
         out.push(d3.cbrt());
     }
     out
+}
+
+/// The size classes of the coalescence kernel: volumes from the smallest
+/// particle's to 2^16 times it (the last class takes all beyond).
+pub const COALESCENCE_CLASSES: usize = 16;
+
+/// An empty kernel estimate over [`COALESCENCE_CLASSES`].
+pub(super) fn new_estimate() -> KernelEstimate {
+    KernelEstimate::new(COALESCENCE_CLASSES).expect("16 classes")
+}
+
+/// The agglomerates now: each particle's label (`Dem::agglomerates`) and,
+/// by label in ascending order, the agglomerate's volume (m3, summed by
+/// particle id) with the smallest particle's volume.
+pub struct Groups {
+    labels: Vec<u64>,
+    volumes: std::collections::BTreeMap<u64, f64>,
+    v0: f64,
+}
+
+/// The agglomerates of `dem` now.
+pub fn groups(dem: &Dem) -> Groups {
+    let labels = dem.agglomerates();
+    let p = &dem.particles;
+    let vol = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+    let mut order: Vec<usize> = (0..labels.len()).collect();
+    order.sort_unstable_by_key(|&i| p.id[i]);
+    let mut volumes = std::collections::BTreeMap::new();
+    for i in order {
+        *volumes.entry(labels[i]).or_insert(0.0) += vol(p.radius[i]);
+    }
+    let v0 = vol(p.radius.iter().cloned().fold(f64::INFINITY, f64::min));
+    Groups {
+        labels,
+        volumes,
+        v0,
+    }
+}
+
+/// The exchange's coalescence: `dt` seconds of exposure of the
+/// agglomerates `before` (the classes' counts), and, where the drying
+/// made bonds (`dem`'s bond count above `bonded`), each set of earlier
+/// agglomerates a new bond joined counted as events, one at a time in
+/// label order (the first with the second, their sum with the third...).
+pub(super) fn count_coalescence(
+    est: &mut KernelEstimate,
+    dem: &Dem,
+    before: &Groups,
+    bonded: u64,
+    dt: f64,
+) {
+    let class = |v: f64| classes::of(v, before.v0);
+    let mut counts = vec![0u64; est.classes()];
+    for &v in before.volumes.values() {
+        counts[class(v).min(est.classes() - 1)] += 1;
+    }
+    est.expose(&counts, dt);
+    if dem.wet_stats().bonded == bonded {
+        return;
+    }
+    let after = dem.agglomerates();
+    let mut joined: Vec<(u64, u64)> = after
+        .into_iter()
+        .zip(before.labels.iter().copied())
+        .collect();
+    joined.sort_unstable();
+    joined.dedup();
+    for run in joined.chunk_by(|a, b| a.0 == b.0) {
+        let mut olds = run.iter().map(|&(_, old)| before.volumes[&old]);
+        let Some(mut sum) = olds.next() else {
+            continue;
+        };
+        for v in olds {
+            est.record(class(sum), class(v));
+            sum += v;
+        }
+    }
 }

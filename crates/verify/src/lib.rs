@@ -18,6 +18,7 @@ pub use gas::{CavityResult, run_cavity};
 mod drag;
 mod heat;
 mod hertz;
+mod pbe;
 mod psychro;
 mod spray;
 mod walls;
@@ -178,6 +179,7 @@ pub fn cases() -> Vec<Case> {
     v.extend(coupling::cases());
     v.extend(heat::cases());
     v.extend(wet::cases());
+    v.extend(pbe::cases());
     v
 }
 
