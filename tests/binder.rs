@@ -73,7 +73,11 @@ fn bridges_form_and_the_balances_still_close() {
     assert!(!rows.is_empty());
     // The coalescence counted: events where bonds joined agglomerates,
     // and the population balance beyond the run keeps the particles.
-    let est = s.coalescence.as_ref().expect("bonds count coalescence");
+    let est = &s
+        .coalescence
+        .as_ref()
+        .expect("bonds count coalescence")
+        .estimate;
     assert!(est.total_events() > 0 && est.exposure.iter().sum::<f64>() > 0.0);
     let (kernel, ext, summary) = granflow::output::agglomerates::extend(&s).expect("extended");
     assert!(kernel.lines().count() > 1 && !ext.is_empty());

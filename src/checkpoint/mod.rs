@@ -417,12 +417,7 @@ fn restore(
                         let counted = wet::read(&mut hr, &mut c.dem, wetting)
                             .map_err(|e| SceneError::physics("binder (restoring)", e.0))?;
                         if scene.binder.as_ref().is_some_and(|b| b.bonds.is_some()) {
-                            sim.coalescence = Some(counted.unwrap_or_else(|| {
-                                granflow_pbe::KernelEstimate::new(
-                                    crate::simulation::COALESCENCE_CLASSES,
-                                )
-                                .expect("16 classes")
-                            }));
+                            sim.coalescence = Some(counted.unwrap_or_default());
                         }
                     }
                     if hr.position() != heat_state.len() {

@@ -4,12 +4,14 @@
 
 use bytes::{ReadError, Reader, Writer};
 use granflow_contact::bond::Bond;
-use granflow_dem::{Dem, PairLiquid, WetStats, Wetting};
+use granflow_dem::{Dem, PairLiquid, WallBridge, WetStats, Wetting};
 use granflow_pbe::KernelEstimate;
+
+use crate::simulation::Coalescence;
 
 use super::*;
 
-pub(super) fn write(w: &mut Writer, dem: &Dem, coalescence: Option<&KernelEstimate>) {
+pub(super) fn write(w: &mut Writer, dem: &Dem, coalescence: Option<&Coalescence>) {
     let ids = &dem.particles.id;
     let pairs = dem.pair_liquid();
     w.len(pairs.len());
@@ -18,9 +20,19 @@ pub(super) fn write(w: &mut Writer, dem: &Dem, coalescence: Option<&KernelEstima
         w.u64(ids[j as usize]);
         w.f64(p.bridge);
         w.f64(p.formed);
+        w.f64(p.since);
         w.f64(p.bond.radius);
         w.f64(p.bond.rest);
         w.vec3(&p.bond.shear);
+    }
+    let walls = dem.wall_bridges();
+    w.len(walls.len());
+    for (i, b) in walls {
+        w.u64(ids[i as usize]);
+        w.u64(u64::from(b.wall));
+        w.u64(u64::from(b.feature));
+        w.f64(b.volume);
+        w.f64(b.since);
     }
     let s = dem.wet_stats();
     for v in [s.formed, s.ruptured, s.bonded, s.bonds_broken] {
@@ -29,10 +41,13 @@ pub(super) fn write(w: &mut Writer, dem: &Dem, coalescence: Option<&KernelEstima
     w.f64(s.removed);
     // The coalescence kernel counted so far (classes 0 without bonds).
     match coalescence {
-        Some(e) => {
+        Some(c) => {
+            let e = &c.estimate;
             w.len(e.classes());
             w.u64s(&e.events);
             w.f64s(&e.exposure);
+            w.u64s(&c.last);
+            w.u64(c.splits);
         }
         None => w.len(0),
     }
@@ -47,12 +62,12 @@ pub(super) fn read(
     r: &mut Reader,
     dem: &mut Dem,
     wetting: Wetting,
-) -> Result<Option<KernelEstimate>, ReadError> {
-    let mut pairs = Vec::new();
+) -> Result<Option<Coalescence>, ReadError> {
+    let (mut pairs, mut walls) = (Vec::new(), Vec::new());
     let mut stats = WetStats::default();
     let mut estimate = None;
     if !r.at_end() {
-        let n = r.len(72, "bridges")?;
+        let n = r.len(80, "bridges")?;
         let ids = &dem.particles.id;
         let mut index = std::collections::HashMap::with_capacity(ids.len());
         for (k, &id) in ids.iter().enumerate() {
@@ -68,6 +83,7 @@ pub(super) fn read(
             let p = PairLiquid {
                 bridge: r.f64("bridge volume")?,
                 formed: r.f64("bridge volume formed")?,
+                since: r.f64("bridge formed at")?,
                 bond: Bond {
                     radius: r.f64("bond radius")?,
                     rest: r.f64("bond rest distance")?,
@@ -77,6 +93,26 @@ pub(super) fn read(
             pairs.push((i.min(j), i.max(j), p));
         }
         pairs.sort_unstable_by_key(|p| (p.0, p.1));
+        let n = r.len(40, "wall bridges")?;
+        for _ in 0..n {
+            let id = r.u64("wall bridge particle")?;
+            let Some(&i) = index.get(&id) else {
+                return Err(ReadError(format!(
+                    "a wall bridge of particle {id}, not in the batch"
+                )));
+            };
+            let (wall, feature) = (r.u64("wall")?, r.u64("wall feature")?);
+            walls.push((
+                i,
+                WallBridge {
+                    wall: wall as u32,
+                    feature: feature as u32,
+                    volume: r.f64("wall bridge volume")?,
+                    since: r.f64("wall bridge formed at")?,
+                },
+            ));
+        }
+        walls.sort_by_key(|w| w.0);
         stats.formed = r.u64("bridges formed")?;
         stats.ruptured = r.u64("bridges broken")?;
         stats.bonded = r.u64("bonds made")?;
@@ -94,10 +130,18 @@ pub(super) fn read(
             }
             e.events = events;
             e.exposure = exposure;
-            estimate = Some(e);
+            let last = r.u64s("stuck sets")?;
+            if !last.is_empty() && last.len() != dem.particles.len() {
+                return Err(ReadError(format!("stuck sets of {} particles", last.len())));
+            }
+            estimate = Some(Coalescence {
+                estimate: e,
+                last,
+                splits: r.u64("splits")?,
+            });
         }
     }
-    dem.restore_wetting(wetting, &pairs, stats)
+    dem.restore_wetting(wetting, &pairs, &walls, stats)
         .map_err(|e| ReadError(e.to_string()))?;
     Ok(estimate)
 }

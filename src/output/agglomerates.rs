@@ -216,10 +216,13 @@ pub const MIN_EVENTS: u64 = 5;
 /// final sizes' percentiles as [`summary`], the events, the kernel's
 /// counted events). `None` without bonds.
 pub fn extend(sim: &Simulation) -> Option<(String, Vec<String>, serde_json::Value)> {
-    let est = sim.coalescence.as_ref()?;
-    let process = sim.scene.binder.as_ref()?.process_time;
+    let count = sim.coalescence.as_ref()?;
+    let est = &count.estimate;
+    let binder = sim.scene.binder.as_ref()?;
+    let process = binder.process_time;
     let dem = sim.dem();
-    let d = agglomerate_diameters(dem);
+    // From the stuck sets (the kernel's), not only the bonded ones.
+    let d = crate::simulation::stuck_diameters(dem, binder.stuck_after);
     let d0 = 2.0
         * dem
             .particles
@@ -275,6 +278,8 @@ pub fn extend(sim: &Simulation) -> Option<(String, Vec<String>, serde_json::Valu
         "process_time_s": process,
         "events": pop.events(),
         "kernel_events": est.total_events(),
+        "splits_not_modelled": count.splits,
+        "stuck_after_s": binder.stuck_after,
         "agglomerates": dd.iter().filter(|&&x| x > d0 * (1.0 + 1e-9)).count(),
         "mass_d10_m": d10,
         "mass_d50_m": d50,

@@ -37,6 +37,12 @@ pub struct BinderSection {
     /// default 10 min).
     #[serde(default = "d_process_time")]
     pub process_time: f64,
+    /// A wet collision has stuck when its bridge has held this long (s):
+    /// a pair that rebounds breaks its bridge within milliseconds, the
+    /// time to separate to the rupture distance (0.7 mm at 0.1 m/s: 7
+    /// ms). The population balance's kernel counts the stuck pairs.
+    #[serde(default = "d_stuck_after")]
+    pub stuck_after: f64,
 }
 
 /// Dried bridges as bonds of the suspension's solids
@@ -74,6 +80,9 @@ fn d_viscosity() -> f64 {
 }
 fn d_asperities() -> f64 {
     1e-5
+}
+fn d_stuck_after() -> f64 {
+    0.01
 }
 fn d_process_time() -> f64 {
     600.0
@@ -159,6 +168,7 @@ impl Scene {
         };
         b.binder()?;
         above("binder.process_time", b.process_time, 0.0, 1e6, "s")?;
+        above("binder.stuck_after", b.stuck_after, 0.0, 1e3, "s")?;
         if !self.heat.enabled {
             return Err(SceneError::value(
                 "binder",

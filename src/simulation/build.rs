@@ -365,7 +365,7 @@ impl Simulation {
                 .set_wetting(Some(w))
                 .map_err(|e| SceneError::physics("binder", e))?;
             if w.solidify.is_some() {
-                self.coalescence = Some(wet::new_estimate());
+                self.coalescence = Some(wet::Coalescence::new());
             }
         }
         self.engine = Engine::Coupled(Box::new(c));

@@ -25,7 +25,7 @@ mod build;
 mod stages;
 mod wet;
 
-pub use wet::{COALESCENCE_CLASSES, agglomerate_diameters, wetting};
+pub use wet::{COALESCENCE_CLASSES, Coalescence, agglomerate_diameters, stuck_diameters, wetting};
 
 pub use build::contact_model;
 pub use build::{dem_config, pour, tube_zone, tube_zones};
@@ -257,7 +257,7 @@ pub struct Simulation {
     /// With a binder's bonds: the coalescence kernel counted in the run
     /// (agglomerates joined by a new bond, per pair of size classes, and
     /// their exposure), for the population balance beyond it.
-    pub coalescence: Option<granflow_pbe::KernelEstimate>,
+    pub coalescence: Option<Coalescence>,
     pos_by_id: Vec<Vector3<f64>>,
     radius_by_id: Vec<f64>,
     /// Each particle id's slot in the engine's order at the last gather

@@ -308,11 +308,8 @@ impl Simulation {
         if !h.exchange_due(self.intervals + 1) {
             return Ok(());
         }
-        // The binder: the DEM's account of the water first (`wet.rs`),
-        // and the agglomerates before the drying's new bonds.
+        // The binder: the DEM's account of the water first (`wet.rs`).
         let before = wet::films_to_heat(&c.dem, h);
-        let groups = self.coalescence.as_ref().map(|_| wet::groups(&c.dem));
-        let bonded = c.dem.wet_stats().bonded;
         if let Some(s) = &mut self.spray {
             h.feed_films(&s.deposited)?;
         }
@@ -334,8 +331,8 @@ impl Simulation {
         if let Some(before) = before {
             wet::films_from_heat(&mut c.dem, h, &before)?;
         }
-        if let (Some(est), Some(groups)) = (&mut self.coalescence, groups) {
-            wet::count_coalescence(est, &c.dem, &groups, bonded, dt);
+        if let (Some(count), Some(b)) = (&mut self.coalescence, &self.scene.binder) {
+            wet::count_coalescence(count, &c.dem, b.stuck_after, dt);
         }
         if let Some(s) = &mut self.spray {
             for (id, r) in s.refuses.iter_mut().enumerate() {

@@ -6,7 +6,7 @@
 //! where it is between exchanges: on the particle's film or in a bridge
 //! (each bridge counted half to each of its particles). At an exchange:
 //! 1. the DEM's account goes to the heat model: each particle's water is
-//!    its film and its halves of its bridges. Bridges move water between
+//!    its film, its halves of its bridges and its bridges to walls. Bridges move water between
 //!    particles (a bridge takes each film's facing cap and gives back
 //!    halves); what particles lost is pooled with its enthalpy, and those
 //!    that gained take it at the pool's temperature, mixed into their
@@ -66,6 +66,9 @@ pub fn films_to_heat(dem: &Dem, heat: &mut Heat) -> Option<Vec<f64>> {
         held[i as usize] += half;
         held[j as usize] += v - half;
     }
+    for (i, b) in dem.wall_bridges() {
+        held[i as usize] += b.volume;
+    }
     let (mut pool_m, mut pool_mt) = (0.0, 0.0);
     for (i, &id) in ids.iter().enumerate() {
         let p = &heat.particles[id as usize];
@@ -122,7 +125,12 @@ pub fn films_from_heat(dem: &mut Dem, heat: &Heat, before: &[f64]) -> Result<(),
 /// diameter of a sphere of its primaries' volume, in the order of their
 /// smallest particle id; single particles included.
 pub fn agglomerate_diameters(dem: &Dem) -> Vec<f64> {
-    let labels = dem.agglomerates();
+    diameters_of(dem, &dem.agglomerates())
+}
+
+/// The sets `labels` (memory order) as volume-equivalent diameters, by
+/// label.
+fn diameters_of(dem: &Dem, labels: &[u64]) -> Vec<f64> {
     let p = &dem.particles;
     // By label, then particle id: the sums in an order of the particles'
     // own, whatever their memory order.
@@ -151,75 +159,104 @@ pub fn agglomerate_diameters(dem: &Dem) -> Vec<f64> {
 /// particle's to 2^16 times it (the last class takes all beyond).
 pub const COALESCENCE_CLASSES: usize = 16;
 
-/// An empty kernel estimate over [`COALESCENCE_CLASSES`].
-pub(super) fn new_estimate() -> KernelEstimate {
-    KernelEstimate::new(COALESCENCE_CLASSES).expect("16 classes")
+/// The coalescence counted in a run, exchange by exchange: the stuck
+/// sets (`Dem::stuck_sets`: bonds, and bridges held `binder.stuck_after`
+/// or longer) at each exchange against the last's. Each set a new join
+/// made of several earlier ones counts as events, one at a time in label
+/// order (the first with the second, their sum with the third...), over
+/// the exposure of the earlier sets' classes; a set that came apart (a
+/// bridge or bond broke) counts as splits, which the population balance
+/// does not model (reported beside the kernel).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Coalescence {
+    /// The kernel's events and exposures.
+    pub estimate: KernelEstimate,
+    /// Each particle id's set at the last exchange (empty before the
+    /// first).
+    pub last: Vec<u64>,
+    /// Sets come apart so far (each split of one into `k` counts `k - 1`).
+    pub splits: u64,
 }
 
-/// The agglomerates now: each particle's label (`Dem::agglomerates`) and,
-/// by label in ascending order, the agglomerate's volume (m3, summed by
-/// particle id) with the smallest particle's volume.
-pub struct Groups {
-    labels: Vec<u64>,
-    volumes: std::collections::BTreeMap<u64, f64>,
-    v0: f64,
-}
-
-/// The agglomerates of `dem` now.
-pub fn groups(dem: &Dem) -> Groups {
-    let labels = dem.agglomerates();
-    let p = &dem.particles;
-    let vol = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-    let mut order: Vec<usize> = (0..labels.len()).collect();
-    order.sort_unstable_by_key(|&i| p.id[i]);
-    let mut volumes = std::collections::BTreeMap::new();
-    for i in order {
-        *volumes.entry(labels[i]).or_insert(0.0) += vol(p.radius[i]);
-    }
-    let v0 = vol(p.radius.iter().cloned().fold(f64::INFINITY, f64::min));
-    Groups {
-        labels,
-        volumes,
-        v0,
-    }
-}
-
-/// The exchange's coalescence: `dt` seconds of exposure of the
-/// agglomerates `before` (the classes' counts), and, where the drying
-/// made bonds (`dem`'s bond count above `bonded`), each set of earlier
-/// agglomerates a new bond joined counted as events, one at a time in
-/// label order (the first with the second, their sum with the third...).
-pub(super) fn count_coalescence(
-    est: &mut KernelEstimate,
-    dem: &Dem,
-    before: &Groups,
-    bonded: u64,
-    dt: f64,
-) {
-    let class = |v: f64| classes::of(v, before.v0);
-    let mut counts = vec![0u64; est.classes()];
-    for &v in before.volumes.values() {
-        counts[class(v).min(est.classes() - 1)] += 1;
-    }
-    est.expose(&counts, dt);
-    if dem.wet_stats().bonded == bonded {
-        return;
-    }
-    let after = dem.agglomerates();
-    let mut joined: Vec<(u64, u64)> = after
-        .into_iter()
-        .zip(before.labels.iter().copied())
-        .collect();
-    joined.sort_unstable();
-    joined.dedup();
-    for run in joined.chunk_by(|a, b| a.0 == b.0) {
-        let mut olds = run.iter().map(|&(_, old)| before.volumes[&old]);
-        let Some(mut sum) = olds.next() else {
-            continue;
-        };
-        for v in olds {
-            est.record(class(sum), class(v));
-            sum += v;
+impl Coalescence {
+    /// Nothing counted yet, over [`COALESCENCE_CLASSES`].
+    pub fn new() -> Self {
+        Self {
+            estimate: KernelEstimate::new(COALESCENCE_CLASSES).expect("16 classes"),
+            last: Vec::new(),
+            splits: 0,
         }
     }
+}
+
+impl Default for Coalescence {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Each particle id's label among `labels` (memory order).
+fn labels_by_id(dem: &Dem, labels: &[u64]) -> Vec<u64> {
+    let mut out = vec![0u64; labels.len()];
+    for (&id, &l) in dem.particles.id.iter().zip(labels) {
+        out[id as usize] = l;
+    }
+    out
+}
+
+/// The particles' volumes by id (m3).
+fn volumes_by_id(dem: &Dem) -> Vec<f64> {
+    let p = &dem.particles;
+    let mut v = vec![0.0; p.len()];
+    for (&id, &r) in p.id.iter().zip(&p.radius) {
+        v[id as usize] = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+    }
+    v
+}
+
+/// One exchange's count (see [`Coalescence`]), `dt` seconds after the
+/// last.
+pub(super) fn count_coalescence(c: &mut Coalescence, dem: &Dem, stuck: f64, dt: f64) {
+    let now = labels_by_id(dem, &dem.stuck_sets(stuck));
+    if c.last.len() == now.len() {
+        let v = volumes_by_id(dem);
+        let v0 = v.iter().cloned().fold(f64::INFINITY, f64::min);
+        // The last sets' volumes, summed in id order.
+        let mut volumes = std::collections::BTreeMap::new();
+        for (l, x) in c.last.iter().zip(&v) {
+            *volumes.entry(*l).or_insert(0.0) += x;
+        }
+        let class = |v: f64| classes::of(v, v0);
+        let est = &mut c.estimate;
+        let mut counts = vec![0u64; est.classes()];
+        for &x in volumes.values() {
+            counts[class(x).min(est.classes() - 1)] += 1;
+        }
+        est.expose(&counts, dt);
+        let mut joined: Vec<(u64, u64)> = now.iter().copied().zip(c.last.iter().copied()).collect();
+        joined.sort_unstable();
+        joined.dedup();
+        for run in joined.chunk_by(|a, b| a.0 == b.0) {
+            let mut olds = run.iter().map(|&(_, old)| volumes[&old]);
+            let Some(mut sum) = olds.next() else {
+                continue;
+            };
+            for x in olds {
+                est.record(class(sum), class(x));
+                sum += x;
+            }
+        }
+        let mut parted: Vec<(u64, u64)> = joined.iter().map(|&(a, b)| (b, a)).collect();
+        parted.sort_unstable();
+        for run in parted.chunk_by(|a, b| a.0 == b.0) {
+            c.splits += run.len() as u64 - 1;
+        }
+    }
+    c.last = now;
+}
+
+/// The stuck sets' volume-equivalent diameters (m) now, as
+/// [`agglomerate_diameters`] gives the bonded ones.
+pub fn stuck_diameters(dem: &Dem, stuck: f64) -> Vec<f64> {
+    diameters_of(dem, &dem.stuck_sets(stuck))
 }

@@ -54,7 +54,7 @@ pub mod particles;
 
 pub use engine::{
     Dem, DemConfig, DemState, DemTiming, FILM_FIELD, ForceSum, Leaving, PairLiquid, Solidify,
-    Stats, WallHist, WetStats, Wetting,
+    Stats, WallBridge, WallHist, WetStats, Wetting,
 };
 pub use error::DemError;
 pub use particles::{FieldId, Particles};

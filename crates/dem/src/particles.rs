@@ -174,13 +174,19 @@ impl Particles {
         &mut self.fields[id.0]
     }
 
-    /// The positions and radii, and the column's values mutable (a pass
-    /// over a column that reads where the particles are).
+    /// The positions, radii and masses, and the column's values mutable
+    /// (a pass over a column that reads where and what the particles are).
+    #[allow(clippy::type_complexity)]
     pub fn geometry_and_values_mut(
         &mut self,
         id: FieldId,
-    ) -> (&[Vector3<f64>], &[f64], &mut [f64]) {
-        (&self.position, &self.radius, &mut self.fields[id.0])
+    ) -> (&[Vector3<f64>], &[f64], &[f64], &mut [f64]) {
+        (
+            &self.position,
+            &self.radius,
+            &self.mass,
+            &mut self.fields[id.0],
+        )
     }
 
     /// Keep the particles `order` names, in that order (`order[new] = old`;

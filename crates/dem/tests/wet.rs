@@ -350,7 +350,7 @@ fn a_bad_solidification_is_refused_by_name() {
     let mut dem = shaken_bed(5);
     for (solids, below, name) in [
         (0.0, 0.1, "solids"),
-        (1.5, 0.1, "solids"),
+        (11.0, 0.1, "solids"),
         (0.3, 1.0, "below"),
     ] {
         let solidify = Some(Solidify {
@@ -367,4 +367,51 @@ fn a_bad_solidification_is_refused_by_name() {
             .unwrap_err();
         assert!(e.to_string().contains(name), "{e}");
     }
+}
+
+/// A wet particle settling on a plate forms a bridge to it (its film's
+/// half) that holds it; pulled off with twice the bridge's pull at
+/// contact it breaks at the rupture distance and the film is whole
+/// again, to the bit (the bridge took `f - (f - half)`, exact).
+#[test]
+fn a_bridge_to_a_wall_holds_and_gives_its_liquid_back() {
+    let mut walls = WallSet::new();
+    walls.push(
+        Wall::primitive(Primitive::Plane {
+            point: Vector3::zeros(),
+            normal: Vector3::z(),
+        })
+        .unwrap(),
+    );
+    let mut p = Particles::new();
+    p.push(Vector3::new(0.0, 0.0, R + 2e-5), R, RHO).unwrap();
+    let mut c = cfg(0.02);
+    c.gravity = Vector3::new(0.0, 0.0, -9.81);
+    let mut dem = Dem::new(p, walls, model(), c).unwrap();
+    let binder = water();
+    let film = 0.01 * volume(R); // 5 um thick
+    let v = 0.5 * film;
+    let reach = capillary::rupture_distance(&binder, v) * 1.01;
+    dem.set_wetting(Some(Wetting { binder, reach, solidify: None })).unwrap();
+    dem.films_mut().unwrap()[0] = film;
+    dem.run(20_000).unwrap(); // 40 ms: lands and settles
+    let s = dem.wet_stats();
+    assert_eq!(s.wall_bridges, 1, "{s:?}");
+    let (films, bridges) = dem.liquid();
+    assert_eq!(films + bridges, film);
+    assert!(dem.particles.velocity[0].norm() < 1e-3);
+    // The pull at contact against a wall: 2 pi (2 r) gamma cos(theta).
+    let pull = capillary::force(&binder, capillary::pair_radius(R, None), v, 0.0);
+    let m = RHO * volume(R);
+    dem.particles.external_force[0] = Vector3::new(0.0, 0.0, 2.0 * pull + m * 9.81);
+    for _ in 0..20_000 {
+        dem.step().unwrap();
+        if dem.wet_stats().wall_bridges == 0 {
+            break;
+        }
+    }
+    let s = dem.wet_stats();
+    assert_eq!((s.wall_bridges, s.ruptured), (0, 1), "{s:?}");
+    assert_eq!(dem.films().unwrap()[0], film);
+    assert!(dem.particles.position[0].z > R + capillary::rupture_distance(&binder, v));
 }

@@ -13,7 +13,7 @@ const WALL_RUN: usize = 256;
 /// Flags per candidate particle: it has wall histories; its output may be
 /// non-zero.
 const HAS_HISTORY: u8 = 1;
-const MAY_BE_NONZERO: u8 = 2;
+pub(super) const MAY_BE_NONZERO: u8 = 2;
 
 /// The flags of a candidate particle whose output was just written, with
 /// its histories `hist`.
@@ -488,8 +488,9 @@ impl KernelVisitor for Forces<'_> {
         // pairs acting (a fluidized bed), by adding those alone. Both add
         // the same non-zero terms in the same order.
         // The bridges formed and broken in the pair pass (the pairs'
-        // outputs are this step's already).
+        // outputs are this step's already), then the bridges to walls.
         d.apply_liquid_events();
+        d.wall_liquid();
         let sparse = match d.force_sum {
             ForceSum::Auto => {
                 acting_total * rayon::current_num_threads() <= SPARSE_SUM_RATIO * d.pairs.len()

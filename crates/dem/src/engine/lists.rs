@@ -57,7 +57,9 @@ impl Dem {
         let n = p.len();
         let walls = self.walls.walls();
         let skin = self.cfg.skin;
-        let reach_extra = skin + 25.0 * self.cfg.dt + 1e-9;
+        // (With the wet contacts, their reach too: the wall bridges'.)
+        let wet_reach = self.wet.as_ref().map_or(0.0, |s| s.cfg.reach);
+        let reach_extra = skin + (25.0 * self.cfg.dt).max(wet_reach) + 1e-9;
         // The wall pass's reach, and 1 nm more (as `reach_extra`) so that
         // round-off in the distances never skips a particle in reach.
         let contact_extra = 25.0 * self.cfg.dt + 1e-9;

@@ -47,7 +47,7 @@ mod replace;
 mod stepping;
 mod wet;
 
-pub use wet::{FILM_FIELD, PairLiquid, Solidify, WetStats, Wetting};
+pub use wet::{FILM_FIELD, PairLiquid, Solidify, WallBridge, WetStats, Wetting};
 
 /// What the engine does with a particle that leaves the domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -38,10 +38,20 @@
 //! pass beside the contact until its stress reaches a strength.
 //! [`Dem::agglomerates`] labels the connected sets of bonds.
 //!
-//! Wall contacts stay dry: no bridge to a wall yet.
+//! Walls: a particle's film that touches a wall (its gap below the film's
+//! thickness) forms a bridge of half its film (`liquid::taken` against a
+//! wall), which pulls and damps as a pair's with the wall's radius taken
+//! as infinite (`capillary::pair_radius`, `lubrication::reduced_radius`
+//! of `None`), and breaks beyond its rupture distance, giving all its
+//! liquid back to the particle. The wall bridges are kept per particle by
+//! (wall, feature), in a serial pass after the dry wall pass over the
+//! particles with wall candidates (deterministic; on a mesh a bridge that
+//! slides onto another triangle breaks and forms again there). They dry
+//! with their particle and do not bond.
 
 use granflow_contact::bond::{self, Bond, BondMaterial};
 use granflow_contact::wet::{Binder, capillary, liquid, lubrication};
+use granflow_walls::Touch;
 
 use super::*;
 use crate::particles::FieldId;
@@ -91,6 +101,8 @@ pub struct PairLiquid {
     pub bridge: f64,
     /// The volume it formed with (m3).
     pub formed: f64,
+    /// The engine's time when it formed (s).
+    pub since: f64,
     /// The bond (its radius zero for none).
     pub bond: Bond,
 }
@@ -98,8 +110,10 @@ pub struct PairLiquid {
 /// The liquid's counters ([`Dem::wet_stats`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WetStats {
-    /// Bridges now.
+    /// Bridges between particles now.
     pub bridges: usize,
+    /// Bridges to walls now.
+    pub wall_bridges: usize,
     /// Bridges formed so far.
     pub formed: u64,
     /// Bridges broken so far (a pair dropped from the lists included).
@@ -114,6 +128,19 @@ pub struct WetStats {
     pub removed: f64,
 }
 
+/// A bridge between a particle and a wall feature.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WallBridge {
+    /// The wall's index in the engine's wall set.
+    pub wall: u32,
+    /// The wall's feature (face, edge, triangle...).
+    pub feature: u32,
+    /// Its volume (m3).
+    pub volume: f64,
+    /// The engine's time when it formed (s).
+    pub since: f64,
+}
+
 /// The wet state of an engine.
 #[derive(Debug, Clone)]
 pub(super) struct WetState {
@@ -121,6 +148,10 @@ pub(super) struct WetState {
     pub(super) film: FieldId,
     /// Per pair of the list: its bridge and bond.
     pub(super) pair: Vec<PairLiquid>,
+    /// Per particle (memory order): its bridges to walls.
+    pub(super) wall: Vec<Vec<WallBridge>>,
+    /// Scratch of the wall pass: which of a particle's wall bridges hold.
+    pub(super) seen: Vec<bool>,
     /// Per pair: this step's finding ([`FORM`], [`RUPTURE`], [`BROKE`],
     /// 0).
     pub(super) event: Vec<u8>,
@@ -240,6 +271,8 @@ impl Dem {
                     cfg: w,
                     film,
                     pair: vec![PairLiquid::default(); self.pairs.len()],
+                    wall: vec![Vec::new(); self.particles.len()],
+                    seen: Vec::new(),
                     event: vec![0; self.pairs.len()],
                     run_events: vec![0; self.pairs.len().div_ceil(forces::PAIR_RUN)],
                     stats: WetStats::default(),
@@ -250,6 +283,9 @@ impl Dem {
                     let films = self.particles.values_mut(s.film);
                     for (m, &(i, j)) in self.pairs.iter().enumerate() {
                         give_back(films, i as usize, j as usize, &mut s.pair[m].bridge);
+                    }
+                    for (f, w) in films.iter_mut().zip(&s.wall) {
+                        *f += w.iter().map(|b| b.volume).sum::<f64>();
                     }
                 }
             }
@@ -277,6 +313,141 @@ impl Dem {
             .collect()
     }
 
+    /// Every bridge to a wall: `(particle, bridge)` in particle order
+    /// (memory indices), for a checkpoint.
+    pub fn wall_bridges(&self) -> Vec<(u32, WallBridge)> {
+        self.wet.as_ref().map_or_else(Vec::new, |s| {
+            s.wall
+                .iter()
+                .enumerate()
+                .flat_map(|(i, w)| w.iter().map(move |b| (i as u32, *b)))
+                .collect()
+        })
+    }
+
+    /// The bridges to walls of one pass (serial, after the dry wall pass):
+    /// each particle with wall candidates and liquid (a film or bridges)
+    /// has its walls within the reach asked, its bridges' forces added to
+    /// its wall output (the dry pass's slot flag marked, so that the output
+    /// is cleared when it no longer acts), bridges formed where its film
+    /// touches a wall and broken beyond their rupture distance or out of
+    /// reach.
+    pub(super) fn wall_liquid(&mut self) {
+        let Some(s) = self.wet.as_mut() else {
+            return;
+        };
+        let w = s.cfg;
+        let b = &w.binder;
+        let (dt, rotation, time) = (self.cfg.dt, self.cfg.rotation, self.time);
+        let (x, radius, mass, films) = self.particles.geometry_and_values_mut(s.film);
+        let walls = self.walls.walls();
+        let mut ts: Vec<Touch> = Vec::new();
+        for (slot, &i) in self.wall_ids.iter().enumerate() {
+            let i = i as usize;
+            let bridges = &mut s.wall[i];
+            if films[i] <= 0.0 && bridges.is_empty() {
+                continue;
+            }
+            let (r, m) = (radius[i], mass[i]);
+            let motion = SphereMotion {
+                position: x[i],
+                velocity: self.v_pred[i],
+                omega: self.w_pred[i],
+                radius: r,
+            };
+            let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
+            // Which of the bridges are in reach and unbroken this pass.
+            let seen = &mut s.seen;
+            seen.clear();
+            seen.resize(bridges.len(), false);
+            let (c0, c1) = (self.wall_start[i] as usize, self.wall_start[i + 1] as usize);
+            for c in c0..c1 {
+                let wi = self.wall_cand[c];
+                let wall = &walls[wi as usize];
+                ts.clear();
+                if wall.velocity != Vector3::zeros() || wall.angular_velocity != Vector3::zeros() {
+                    wall.touches(&x[i], r + w.reach, &mut ts);
+                } else {
+                    let tris =
+                        &self.tri_cand[self.tri_start[c] as usize..self.tri_start[c + 1] as usize];
+                    wall.touches_among(&x[i], r + w.reach, tris, &mut ts);
+                }
+                for touch in &ts {
+                    let gap = touch.distance - r;
+                    let at = bridges
+                        .iter()
+                        .position(|q| q.wall == wi && q.feature == touch.feature);
+                    match at {
+                        Some(k) => {
+                            let vol = bridges[k].volume;
+                            if gap > capillary::rupture_distance(b, vol).min(w.reach) {
+                                continue;
+                            }
+                            seen[k] = true;
+                            let kin = ContactKinematics::sphere_wall(
+                                &motion,
+                                touch.normal,
+                                -gap,
+                                wall.velocity_at(&touch.point),
+                            );
+                            let n = kin.normal;
+                            let fc = capillary::force(b, capillary::pair_radius(r, None), vol, gap);
+                            let rs = lubrication::reduced_radius(r, None);
+                            let v_n = kin.velocity.dot(&n);
+                            let v_t = kin.velocity - n * v_n;
+                            let cap_n = m * v_n.abs() / dt;
+                            let f_n = lubrication::normal(b, rs, v_n, gap).clamp(-cap_n, cap_n);
+                            let mut f_t = lubrication::tangential(b, rs, &v_t, gap);
+                            let cap_t =
+                                if rotation { 2.0 / 7.0 } else { 1.0 } * m * v_t.norm() / dt;
+                            let ft = f_t.norm();
+                            if ft > cap_t {
+                                f_t *= cap_t / ft;
+                            }
+                            f += f_t - n * (fc + f_n);
+                            t -= n.cross(&f_t) * r;
+                        }
+                        None => {
+                            let (va, _) = liquid::taken(films[i], r, 0.0, None);
+                            let rupture = capillary::rupture_distance(b, va).min(w.reach);
+                            let h = liquid::film_thickness(films[i], r);
+                            if va > 0.0 && gap < liquid::formation_gap(h, 0.0, rupture) {
+                                let kept = films[i] - va;
+                                let vol = films[i] - kept;
+                                films[i] = kept;
+                                bridges.push(WallBridge {
+                                    wall: wi,
+                                    feature: touch.feature,
+                                    volume: vol,
+                                    since: time,
+                                });
+                                seen.push(true);
+                                s.stats.formed += 1;
+                            }
+                        }
+                    }
+                }
+            }
+            // Bridges beyond their rupture distance or out of reach break,
+            // all their liquid back to the particle.
+            let mut k = 0;
+            bridges.retain(|q| {
+                let keep = seen[k];
+                k += 1;
+                if !keep {
+                    films[i] += q.volume;
+                    s.stats.ruptured += 1;
+                }
+                keep
+            });
+            if f != Vector3::zeros() || t != Vector3::zeros() {
+                self.wall_out[i].0 += f;
+                self.wall_out[i].1 += t;
+                self.slot_flags[slot] |= forces::MAY_BE_NONZERO;
+            }
+        }
+    }
+
     /// Switch the wet contacts on as a checkpoint left them: the lists as
     /// they are (not rebuilt, so that the run continues bit for bit),
     /// `pairs` ([`Dem::pair_liquid`]'s) laid on them, the counters
@@ -287,6 +458,7 @@ impl Dem {
         &mut self,
         wetting: Wetting,
         pairs: &[(u32, u32, PairLiquid)],
+        walls: &[(u32, WallBridge)],
         stats: WetStats,
     ) -> Result<(), DemError> {
         let keep = (self.pairs.clone(), self.hist.clone(), self.x_build.clone());
@@ -302,6 +474,17 @@ impl Dem {
         s.event = vec![0; self.pairs.len()];
         s.run_events = vec![0; self.pairs.len().div_ceil(forces::PAIR_RUN)];
         s.stats = stats;
+        s.wall = vec![Vec::new(); self.particles.len()];
+        for &(i, b) in walls {
+            let Some(w) = s.wall.get_mut(i as usize) else {
+                return Err(DemError::InvalidParameter {
+                    name: "walls",
+                    value: f64::from(i),
+                    expected: "wall bridges of particles in the engine",
+                });
+            };
+            w.push(b);
+        }
         for &(i, j, p) in pairs {
             let Ok(m) = self.pairs.binary_search(&(i, j)) else {
                 return Err(DemError::InvalidParameter {
@@ -325,6 +508,7 @@ impl Dem {
         self.wet.as_ref().map_or_else(WetStats::default, |s| {
             let mut st = s.stats;
             st.bridges = s.pair.iter().filter(|p| p.bridge > 0.0).count();
+            st.wall_bridges = s.wall.iter().map(Vec::len).sum();
             st.bonds = s.pair.iter().filter(|p| p.bond.holds()).count();
             st
         })
@@ -369,6 +553,18 @@ impl Dem {
     /// belongs to (its own id when unbonded). The labels follow the
     /// particles, not their memory order: the same for any re-sort.
     pub fn agglomerates(&self) -> Vec<u64> {
+        self.bound_sets(None)
+    }
+
+    /// As [`Dem::agglomerates`], the sets joined by bonds and by bridges
+    /// that have held for `stuck` seconds or more: the pairs whose wet
+    /// collision stuck (a pair that rebounds breaks its bridge within
+    /// milliseconds, the time to separate to the rupture distance).
+    pub fn stuck_sets(&self, stuck: f64) -> Vec<u64> {
+        self.bound_sets(Some(stuck))
+    }
+
+    fn bound_sets(&self, stuck: Option<f64>) -> Vec<u64> {
         let n = self.particles.len();
         let mut parent: Vec<u32> = (0..n as u32).collect();
         fn root(parent: &mut [u32], mut i: u32) -> u32 {
@@ -379,7 +575,12 @@ impl Dem {
             }
             i
         }
-        for (i, j, _) in self.bonds() {
+        let pair = self.wet.as_ref().map_or(&[][..], |s| &s.pair[..]);
+        let now = self.time;
+        let joins = |p: &PairLiquid| {
+            p.bond.holds() || stuck.is_some_and(|t| p.bridge > 0.0 && now - p.since >= t)
+        };
+        for (&(i, j), _) in self.pairs.iter().zip(pair).filter(|(_, p)| joins(p)) {
             let (a, b) = (root(&mut parent, i), root(&mut parent, j));
             if a != b {
                 parent[a.max(b) as usize] = a.min(b);
@@ -396,14 +597,18 @@ impl Dem {
             .collect()
     }
 
-    /// The liquid held: in the films and in the bridges (m3), each summed
-    /// in memory order.
+    /// The liquid held: in the films and in the bridges, between particles
+    /// and to walls (m3), each summed in memory order.
     pub fn liquid(&self) -> (f64, f64) {
         match &self.wet {
             None => (0.0, 0.0),
             Some(s) => (
                 self.particles.values(s.film).iter().sum(),
-                s.pair.iter().map(|p| p.bridge).sum(),
+                s.pair.iter().map(|p| p.bridge).sum::<f64>()
+                    + s.wall
+                        .iter()
+                        .flat_map(|w| w.iter().map(|b| b.volume))
+                        .sum::<f64>(),
             ),
         }
     }
@@ -435,12 +640,19 @@ impl Dem {
                 expected: "in [0, 1]",
             });
         }
-        let (x, radius, films) = self.particles.geometry_and_values_mut(s.film);
+        let (x, radius, _, films) = self.particles.geometry_and_values_mut(s.film);
         let mut removed = 0.0;
         for (f, k) in films.iter_mut().zip(keep) {
             let new = *f * k;
             removed += *f - new;
             *f = new;
+        }
+        for (w, k) in s.wall.iter_mut().zip(keep) {
+            for b in w.iter_mut() {
+                let new = b.volume * k;
+                removed += b.volume - new;
+                b.volume = new;
+            }
         }
         for (pw, &(i, j)) in s.pair.iter_mut().zip(&self.pairs) {
             if pw.bridge <= 0.0 {
@@ -477,7 +689,7 @@ impl Dem {
         let Some(s) = self.wet.as_mut() else {
             return;
         };
-        let (_, radius, films) = self.particles.geometry_and_values_mut(s.film);
+        let (_, radius, _, films) = self.particles.geometry_and_values_mut(s.film);
         for (c, n) in s.run_events.iter_mut().enumerate() {
             if *n == 0 {
                 continue;
@@ -504,6 +716,7 @@ impl Dem {
                         films[j] = kb;
                         pw.bridge = v;
                         pw.formed = v;
+                        pw.since = self.time;
                         s.stats.formed += 1;
                     }
                 }
@@ -564,11 +777,18 @@ impl Dem {
             return Vec::new();
         };
         let films = self.particles.values_mut(s.film);
+        let kept = new_of.iter().filter(|&&k| k != u32::MAX).count();
+        let mut wall = vec![Vec::new(); kept];
         for (i, &k) in new_of.iter().enumerate() {
+            let w = std::mem::take(&mut s.wall[i]);
             if k == u32::MAX {
                 s.stats.removed += std::mem::take(&mut films[i]);
+                s.stats.removed += w.iter().map(|b| b.volume).sum::<f64>();
+            } else {
+                wall[k as usize] = w;
             }
         }
+        s.wall = wall;
         let mut out = Vec::new();
         for (&(i, j), pw) in self.pairs.iter().zip(&mut s.pair) {
             if pw.bridge == 0.0 && !pw.bond.holds() {
