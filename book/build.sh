@@ -98,6 +98,8 @@ for scene in wurster top_spray wurster_quick top_spray_quick top_spray_hmt; do
 done
 { echo '```text'; "$bin" check scenes/agglomeration/wurster_quick.toml --no-probe | grep -A3 '^binder'; echo '```'; } > "$tmp/check.md"
 mv "$tmp/check.md" "$gen/check_binder.md"
+python3 runs/agglomeration_table.py book/src/runs/agglomeration > "$tmp/agg.md"
+mv "$tmp/agg.md" "$gen/agglomeration_runs.md"
 target/release/examples/run_summary_table book/src/runs/*.summary.json > "$tmp/runs.md"
 mv "$tmp/runs.md" "$gen/runs.md"
 python3 runs/window_compare.py book/src/runs/wurster_full.summary.json runs/wurster45k/timeseries.csv.gz \
