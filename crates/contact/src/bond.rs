@@ -49,7 +49,7 @@
 
 use nalgebra::Vector3;
 
-use crate::error::ContactError;
+use crate::error::{ContactError, checked};
 use crate::kinematics::ContactKinematics;
 
 /// The solid of the bonds.
@@ -78,43 +78,32 @@ impl BondMaterial {
         shear_strength: f64,
         damping_ratio: f64,
     ) -> Result<Self, ContactError> {
-        let check = |name, value: f64, ok: bool, expected| {
-            if value.is_finite() && ok {
-                Ok(value)
-            } else {
-                Err(ContactError::InvalidParameter {
-                    name,
-                    value,
-                    expected,
-                })
-            }
-        };
         Ok(Self {
-            youngs_modulus: check(
+            youngs_modulus: checked(
                 "youngs_modulus",
                 youngs_modulus,
                 youngs_modulus > 0.0 && youngs_modulus <= 1e12,
                 "in (0, 1e12] Pa",
             )?,
-            poisson_ratio: check(
+            poisson_ratio: checked(
                 "poisson_ratio",
                 poisson_ratio,
                 poisson_ratio > -1.0 && poisson_ratio < 0.5,
                 "in (-1, 0.5)",
             )?,
-            tensile_strength: check(
+            tensile_strength: checked(
                 "tensile_strength",
                 tensile_strength,
                 tensile_strength > 0.0 && tensile_strength <= 1e10,
                 "in (0, 1e10] Pa",
             )?,
-            shear_strength: check(
+            shear_strength: checked(
                 "shear_strength",
                 shear_strength,
                 shear_strength > 0.0 && shear_strength <= 1e10,
                 "in (0, 1e10] Pa",
             )?,
-            damping_ratio: check(
+            damping_ratio: checked(
                 "damping_ratio",
                 damping_ratio,
                 (0.0..=1.0).contains(&damping_ratio),

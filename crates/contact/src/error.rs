@@ -25,6 +25,25 @@ pub enum ContactError {
     },
 }
 
+/// Check that `value` is finite and `ok` (its range), or refuse it by
+/// `name` with the range `expected` in words.
+pub(crate) fn checked(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<f64, ContactError> {
+    if value.is_finite() && ok {
+        Ok(value)
+    } else {
+        Err(ContactError::InvalidParameter {
+            name,
+            value,
+            expected,
+        })
+    }
+}
+
 /// Check `value > 0` and finite.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ContactError> {
     if value.is_finite() && value > 0.0 {

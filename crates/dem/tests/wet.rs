@@ -392,7 +392,12 @@ fn a_bridge_to_a_wall_holds_and_gives_its_liquid_back() {
     let film = 0.01 * volume(R); // 5 um thick
     let v = 0.5 * film;
     let reach = capillary::rupture_distance(&binder, v) * 1.01;
-    dem.set_wetting(Some(Wetting { binder, reach, solidify: None })).unwrap();
+    dem.set_wetting(Some(Wetting {
+        binder,
+        reach,
+        solidify: None,
+    }))
+    .unwrap();
     dem.films_mut().unwrap()[0] = film;
     dem.run(20_000).unwrap(); // 40 ms: lands and settles
     let s = dem.wet_stats();

@@ -1,6 +1,6 @@
 //! The binder liquid of a wet contact, range-checked.
 
-use crate::error::ContactError;
+use crate::error::{ContactError, checked};
 
 /// The liquid of the films and bridges.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,37 +30,26 @@ impl Binder {
         viscosity: f64,
         min_gap: f64,
     ) -> Result<Self, ContactError> {
-        let check = |name, value: f64, ok: bool, expected| {
-            if value.is_finite() && ok {
-                Ok(value)
-            } else {
-                Err(ContactError::InvalidParameter {
-                    name,
-                    value,
-                    expected,
-                })
-            }
-        };
         Ok(Self {
-            surface_tension: check(
+            surface_tension: checked(
                 "surface_tension",
                 surface_tension,
                 surface_tension > 0.0 && surface_tension <= 1.0,
                 "in (0, 1] N/m",
             )?,
-            contact_angle: check(
+            contact_angle: checked(
                 "contact_angle",
                 contact_angle,
                 (0.0..std::f64::consts::FRAC_PI_2).contains(&contact_angle),
                 "in [0, pi/2) rad (a wetting bridge)",
             )?,
-            viscosity: check(
+            viscosity: checked(
                 "viscosity",
                 viscosity,
                 viscosity > 0.0 && viscosity <= 1e4,
                 "in (0, 1e4] Pa s",
             )?,
-            min_gap: check(
+            min_gap: checked(
                 "min_gap",
                 min_gap,
                 min_gap > 0.0 && min_gap <= 1e-3,
