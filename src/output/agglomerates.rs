@@ -146,12 +146,9 @@ pub fn psd_png(
     {
         let root = BitMapBackend::new(&tmp, (900, 600)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let x_lo = end
-            .iter()
-            .chain(&start)
-            .map(|c| c.0)
-            .fold(f64::INFINITY, f64::min);
-        let x_hi = end.iter().chain(&start).map(|c| c.1).fold(0.0, f64::max);
+        let all = || end.iter().chain(&start).chain(&ext_end);
+        let x_lo = all().map(|c| c.0).fold(f64::INFINITY, f64::min);
+        let x_hi = all().map(|c| c.1).fold(0.0, f64::max);
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 22))
             .margin(14)
