@@ -76,14 +76,15 @@ pub(super) fn binder_section(scene: &Scene, o: &mut String) -> Result<(), SceneE
     if let Some(bonds) = &b.bonds {
         let mat = bonds.material()?;
         let rho_l = granflow_psychro::FilmParams::paper().liquid_density;
-        let solids = bonds.solids_per_liquid(scene.heat.solids_fraction, rho_l) * v_max;
+        let per_liquid = bonds.solids_per_liquid(scene.heat.solids_fraction, rho_l);
+        let solids = per_liquid * v_max;
         let neck = granflow_contact::bond::neck_radius(solids, r, Some(r));
         let hold = mat.tensile_strength * PI * neck * neck;
         let _ = writeln!(
             o,
             "  bonds: a bridge dried to {} of its liquid leaves its solids ({:.3} m3 per m3 of liquid); the largest ({:.3e} m3) makes a neck of {:.3e} m, holding {:.3e} N in tension ({:.0} weights)",
             bonds.below,
-            bonds.solids_per_liquid(scene.heat.solids_fraction, rho_l),
+            per_liquid,
             solids,
             neck,
             hold,

@@ -303,3 +303,41 @@ fn percentiles(d: &[f64]) -> (f64, f64, f64) {
     };
     (at(0.1), at(0.5), at(0.9))
 }
+
+/// The end of a run with a binder: the summary's `agglomeration`, the
+/// population balance's `kernel.csv` and `psd_extended.csv`, and `psd.png`.
+pub fn finish(
+    out: &super::Output,
+    sim: &Simulation,
+    into: &mut serde_json::Map<String, serde_json::Value>,
+) -> Result<(), crate::error::SceneError> {
+    if let Some(mut a) = summary(sim) {
+        let mut extended = Vec::new();
+        if let Some((kernel, rows, ext)) = extend(sim) {
+            out.write("kernel.csv", kernel.as_bytes())?;
+            let mut t = String::from(HEADER);
+            t.push('\n');
+            for r in &rows {
+                t.push_str(r);
+                t.push('\n');
+            }
+            out.write("psd_extended.csv", t.as_bytes())?;
+            a["extended"] = ext;
+            extended = rows;
+        }
+        into.insert("agglomeration".into(), a);
+        if sim.scene.output.plots && !out.agglomerates.is_empty() {
+            psd_png(
+                &out.dir.join("psd.png"),
+                &format!("{}: agglomerate sizes", sim.scene.scene.name),
+                &out.agglomerates,
+                &extended,
+            )
+            .map_err(|e| crate::error::SceneError::Io {
+                file: "psd.png".into(),
+                message: e,
+            })?;
+        }
+    }
+    Ok(())
+}

@@ -434,34 +434,7 @@ impl Output {
                 message: e,
             })?;
         }
-        if let Some(mut a) = agglomerates::summary(sim) {
-            let mut extended = Vec::new();
-            if let Some((kernel, rows, ext)) = agglomerates::extend(sim) {
-                self.write("kernel.csv", kernel.as_bytes())?;
-                let mut t = String::from(agglomerates::HEADER);
-                t.push('\n');
-                for r in &rows {
-                    t.push_str(r);
-                    t.push('\n');
-                }
-                self.write("psd_extended.csv", t.as_bytes())?;
-                a["extended"] = ext;
-                extended = rows;
-            }
-            summary.insert("agglomeration".into(), a);
-            if sim.scene.output.plots && !self.agglomerates.is_empty() {
-                agglomerates::psd_png(
-                    &self.dir.join("psd.png"),
-                    &format!("{}: agglomerate sizes", sim.scene.scene.name),
-                    &self.agglomerates,
-                    &extended,
-                )
-                .map_err(|e| SceneError::Io {
-                    file: "psd.png".into(),
-                    message: e,
-                })?;
-            }
-        }
+        agglomerates::finish(self, sim, &mut summary)?;
         let v = Value::Object(summary);
         let text = serde_json::to_string_pretty(&v).unwrap_or_default();
         self.write("summary.json", text.as_bytes())?;

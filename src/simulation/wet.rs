@@ -101,7 +101,7 @@ pub fn films_to_heat(dem: &Dem, heat: &mut Heat) -> Option<Vec<f64>> {
 /// `before` (by id, from [`films_to_heat`]) back to the DEM.
 pub fn films_from_heat(dem: &mut Dem, heat: &Heat, before: &[f64]) -> Result<(), SceneError> {
     let rho = heat.film.liquid_density;
-    let ids = dem.particles.id.clone();
+    let ids = &dem.particles.id;
     let (mut keep, mut add) = (vec![1.0; ids.len()], vec![0.0; ids.len()]);
     for (i, &id) in ids.iter().enumerate() {
         let (was, is) = (before[id as usize], heat.particles[id as usize].film_mass);

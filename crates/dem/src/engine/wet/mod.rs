@@ -49,9 +49,12 @@
 //! slides onto another triangle breaks and forms again there). They dry
 //! with their particle and do not bond.
 
+mod carry;
+mod sets;
+mod walls;
+
 use granflow_contact::bond::{self, Bond, BondMaterial};
 use granflow_contact::wet::{Binder, capillary, liquid, lubrication};
-use granflow_walls::Touch;
 
 use super::*;
 use crate::particles::FieldId;
@@ -240,6 +243,14 @@ impl Dem {
     /// solidification's `solids` outside (0, 1] or `below` outside (0,
     /// 1), is refused by name.
     pub fn set_wetting(&mut self, wetting: Option<Wetting>) -> Result<(), DemError> {
+        self.switch_wetting(wetting)?;
+        self.rebuild();
+        Ok(())
+    }
+
+    /// [`Dem::set_wetting`] but for the lists' rebuild: the wet state and
+    /// the grid of the lists' reach.
+    fn switch_wetting(&mut self, wetting: Option<Wetting>) -> Result<(), DemError> {
         match wetting {
             Some(w) => {
                 positive("reach", w.reach)?;
@@ -297,7 +308,6 @@ impl Dem {
             (2.0 * rmax + self.list_reach()).max(1e-9),
             (27 * self.particles.len()).max(4096),
         );
-        self.rebuild();
         Ok(())
     }
 
@@ -325,129 +335,6 @@ impl Dem {
         })
     }
 
-    /// The bridges to walls of one pass (serial, after the dry wall pass):
-    /// each particle with wall candidates and liquid (a film or bridges)
-    /// has its walls within the reach asked, its bridges' forces added to
-    /// its wall output (the dry pass's slot flag marked, so that the output
-    /// is cleared when it no longer acts), bridges formed where its film
-    /// touches a wall and broken beyond their rupture distance or out of
-    /// reach.
-    pub(super) fn wall_liquid(&mut self) {
-        let Some(s) = self.wet.as_mut() else {
-            return;
-        };
-        let w = s.cfg;
-        let b = &w.binder;
-        let (dt, rotation, time) = (self.cfg.dt, self.cfg.rotation, self.time);
-        let (x, radius, mass, films) = self.particles.geometry_and_values_mut(s.film);
-        let walls = self.walls.walls();
-        let mut ts: Vec<Touch> = Vec::new();
-        for (slot, &i) in self.wall_ids.iter().enumerate() {
-            let i = i as usize;
-            let bridges = &mut s.wall[i];
-            if films[i] <= 0.0 && bridges.is_empty() {
-                continue;
-            }
-            let (r, m) = (radius[i], mass[i]);
-            let motion = SphereMotion {
-                position: x[i],
-                velocity: self.v_pred[i],
-                omega: self.w_pred[i],
-                radius: r,
-            };
-            let (mut f, mut t) = (Vector3::zeros(), Vector3::zeros());
-            // Which of the bridges are in reach and unbroken this pass.
-            let seen = &mut s.seen;
-            seen.clear();
-            seen.resize(bridges.len(), false);
-            let (c0, c1) = (self.wall_start[i] as usize, self.wall_start[i + 1] as usize);
-            for c in c0..c1 {
-                let wi = self.wall_cand[c];
-                let wall = &walls[wi as usize];
-                ts.clear();
-                if wall.velocity != Vector3::zeros() || wall.angular_velocity != Vector3::zeros() {
-                    wall.touches(&x[i], r + w.reach, &mut ts);
-                } else {
-                    let tris =
-                        &self.tri_cand[self.tri_start[c] as usize..self.tri_start[c + 1] as usize];
-                    wall.touches_among(&x[i], r + w.reach, tris, &mut ts);
-                }
-                for touch in &ts {
-                    let gap = touch.distance - r;
-                    let at = bridges
-                        .iter()
-                        .position(|q| q.wall == wi && q.feature == touch.feature);
-                    match at {
-                        Some(k) => {
-                            let vol = bridges[k].volume;
-                            if gap > capillary::rupture_distance(b, vol).min(w.reach) {
-                                continue;
-                            }
-                            seen[k] = true;
-                            let kin = ContactKinematics::sphere_wall(
-                                &motion,
-                                touch.normal,
-                                -gap,
-                                wall.velocity_at(&touch.point),
-                            );
-                            let n = kin.normal;
-                            let fc = capillary::force(b, capillary::pair_radius(r, None), vol, gap);
-                            let rs = lubrication::reduced_radius(r, None);
-                            let v_n = kin.velocity.dot(&n);
-                            let v_t = kin.velocity - n * v_n;
-                            let cap_n = m * v_n.abs() / dt;
-                            let f_n = lubrication::normal(b, rs, v_n, gap).clamp(-cap_n, cap_n);
-                            let mut f_t = lubrication::tangential(b, rs, &v_t, gap);
-                            let cap_t =
-                                if rotation { 2.0 / 7.0 } else { 1.0 } * m * v_t.norm() / dt;
-                            let ft = f_t.norm();
-                            if ft > cap_t {
-                                f_t *= cap_t / ft;
-                            }
-                            f += f_t - n * (fc + f_n);
-                            t -= n.cross(&f_t) * r;
-                        }
-                        None => {
-                            let (va, _) = liquid::taken(films[i], r, 0.0, None);
-                            let rupture = capillary::rupture_distance(b, va).min(w.reach);
-                            let h = liquid::film_thickness(films[i], r);
-                            if va > 0.0 && gap < liquid::formation_gap(h, 0.0, rupture) {
-                                let kept = films[i] - va;
-                                let vol = films[i] - kept;
-                                films[i] = kept;
-                                bridges.push(WallBridge {
-                                    wall: wi,
-                                    feature: touch.feature,
-                                    volume: vol,
-                                    since: time,
-                                });
-                                seen.push(true);
-                                s.stats.formed += 1;
-                            }
-                        }
-                    }
-                }
-            }
-            // Bridges beyond their rupture distance or out of reach break,
-            // all their liquid back to the particle.
-            let mut k = 0;
-            bridges.retain(|q| {
-                let keep = seen[k];
-                k += 1;
-                if !keep {
-                    films[i] += q.volume;
-                    s.stats.ruptured += 1;
-                }
-                keep
-            });
-            if f != Vector3::zeros() || t != Vector3::zeros() {
-                self.wall_out[i].0 += f;
-                self.wall_out[i].1 += t;
-                self.slot_flags[slot] |= forces::MAY_BE_NONZERO;
-            }
-        }
-    }
-
     /// Switch the wet contacts on as a checkpoint left them: the lists as
     /// they are (not rebuilt, so that the run continues bit for bit),
     /// `pairs` ([`Dem::pair_liquid`]'s) laid on them, the counters
@@ -461,14 +348,11 @@ impl Dem {
         walls: &[(u32, WallBridge)],
         stats: WetStats,
     ) -> Result<(), DemError> {
-        let keep = (self.pairs.clone(), self.hist.clone(), self.x_build.clone());
-        let stats_dem = self.stats;
-        self.set_wetting(Some(wetting))?;
-        // Put back the checkpoint's lists (`set_wetting` rebuilt them).
-        self.install_pairs(keep.0, keep.1);
-        self.x_build = keep.2;
+        self.switch_wetting(Some(wetting))?;
+        // The checkpoint's pair lists stay; the wall lists are remade to
+        // the wet reach (a superset of the walls in reach either way).
+        self.wall_lists_stale = true;
         self.build_wall_candidates();
-        self.stats = stats_dem;
         let s = self.wet.as_mut().expect("just set");
         s.pair = vec![PairLiquid::default(); self.pairs.len()];
         s.event = vec![0; self.pairs.len()];
@@ -546,55 +430,6 @@ impl Dem {
             .zip(pair)
             .filter(|(_, p)| p.bond.holds())
             .map(|(&(i, j), p)| (i, j, p.bond.radius))
-    }
-
-    /// The agglomerates: per particle (memory order), the smallest
-    /// particle id ([`Particles::id`]) of the connected set of bonds it
-    /// belongs to (its own id when unbonded). The labels follow the
-    /// particles, not their memory order: the same for any re-sort.
-    pub fn agglomerates(&self) -> Vec<u64> {
-        self.bound_sets(None)
-    }
-
-    /// As [`Dem::agglomerates`], the sets joined by bonds and by bridges
-    /// that have held for `stuck` seconds or more: the pairs whose wet
-    /// collision stuck (a pair that rebounds breaks its bridge within
-    /// milliseconds, the time to separate to the rupture distance).
-    pub fn stuck_sets(&self, stuck: f64) -> Vec<u64> {
-        self.bound_sets(Some(stuck))
-    }
-
-    fn bound_sets(&self, stuck: Option<f64>) -> Vec<u64> {
-        let n = self.particles.len();
-        let mut parent: Vec<u32> = (0..n as u32).collect();
-        fn root(parent: &mut [u32], mut i: u32) -> u32 {
-            while parent[i as usize] != i {
-                let up = parent[parent[i as usize] as usize];
-                parent[i as usize] = up;
-                i = up;
-            }
-            i
-        }
-        let pair = self.wet.as_ref().map_or(&[][..], |s| &s.pair[..]);
-        let now = self.time;
-        let joins = |p: &PairLiquid| {
-            p.bond.holds() || stuck.is_some_and(|t| p.bridge > 0.0 && now - p.since >= t)
-        };
-        for (&(i, j), _) in self.pairs.iter().zip(pair).filter(|(_, p)| joins(p)) {
-            let (a, b) = (root(&mut parent, i), root(&mut parent, j));
-            if a != b {
-                parent[a.max(b) as usize] = a.min(b);
-            }
-        }
-        let id = &self.particles.id;
-        let mut least = vec![u64::MAX; n];
-        for (i, &pid) in id.iter().enumerate() {
-            let r = root(&mut parent, i as u32) as usize;
-            least[r] = least[r].min(pid);
-        }
-        (0..n)
-            .map(|i| least[root(&mut parent, i as u32) as usize])
-            .collect()
     }
 
     /// The liquid held: in the films and in the bridges, between particles
@@ -725,120 +560,6 @@ impl Dem {
                     s.stats.ruptured += 1;
                 }
             }
-        }
-    }
-
-    /// The bridges and bonds carried to a new pair list `new` (sorted, as
-    /// the old): by pair; an old bridge whose pair is not in it given
-    /// back, an old bond whose pair is not in it broken.
-    pub(super) fn carry_bridges(&mut self, new: &[(u32, u32)]) {
-        let Some(s) = self.wet.as_mut() else {
-            return;
-        };
-        let films = self.particles.values_mut(s.film);
-        let mut pair = vec![PairLiquid::default(); new.len()];
-        let mut m = 0;
-        for (k, &pr) in self.pairs.iter().enumerate() {
-            let old = &mut s.pair[k];
-            if old.bridge == 0.0 && !old.bond.holds() {
-                continue;
-            }
-            while m < new.len() && new[m] < pr {
-                m += 1;
-            }
-            if m < new.len() && new[m] == pr {
-                pair[m] = *old;
-            } else {
-                if old.bridge > 0.0 {
-                    give_back(films, pr.0 as usize, pr.1 as usize, &mut old.bridge);
-                    s.stats.ruptured += 1;
-                }
-                if old.bond.holds() {
-                    s.stats.bonds_broken += 1;
-                }
-            }
-        }
-        s.pair = pair;
-        s.event.clear();
-        s.event.resize(new.len(), 0);
-        s.run_events.clear();
-        s.run_events.resize(new.len().div_ceil(forces::PAIR_RUN), 0);
-    }
-
-    /// Before the particles are put in the order `order` (`order[new] =
-    /// old`, `new_of[old]` its inverse, `u32::MAX` for a removed one):
-    /// the bridges and bonds renamed with their pairs, sorted by pair (a
-    /// pair whose particles swap order has its bond's shear seen from the
-    /// new first particle); a removed particle's film and its half of each
-    /// of its bridges are counted removed, the other half given to the
-    /// particle that stays, and its bonds are broken.
-    pub(super) fn renamed_bridges(&mut self, new_of: &[u32]) -> Vec<((u32, u32), PairLiquid)> {
-        let Some(s) = self.wet.as_mut() else {
-            return Vec::new();
-        };
-        let films = self.particles.values_mut(s.film);
-        let kept = new_of.iter().filter(|&&k| k != u32::MAX).count();
-        let mut wall = vec![Vec::new(); kept];
-        for (i, &k) in new_of.iter().enumerate() {
-            let w = std::mem::take(&mut s.wall[i]);
-            if k == u32::MAX {
-                s.stats.removed += std::mem::take(&mut films[i]);
-                s.stats.removed += w.iter().map(|b| b.volume).sum::<f64>();
-            } else {
-                wall[k as usize] = w;
-            }
-        }
-        s.wall = wall;
-        let mut out = Vec::new();
-        for (&(i, j), pw) in self.pairs.iter().zip(&mut s.pair) {
-            if pw.bridge == 0.0 && !pw.bond.holds() {
-                continue;
-            }
-            let (a, b) = (new_of[i as usize], new_of[j as usize]);
-            match (a == u32::MAX, b == u32::MAX) {
-                (false, false) => {
-                    let mut kept = *pw;
-                    if a > b {
-                        kept.bond.shear = -kept.bond.shear;
-                    }
-                    out.push(((a.min(b), a.max(b)), kept));
-                }
-                (gone_a, gone_b) => {
-                    if pw.bridge > 0.0 {
-                        if gone_a && gone_b {
-                            s.stats.removed += pw.bridge;
-                        } else {
-                            let (to_stay, gone) = liquid::given_back(pw.bridge, false);
-                            films[if gone_a { j } else { i } as usize] += to_stay;
-                            s.stats.removed += gone;
-                            s.stats.ruptured += 1;
-                        }
-                    }
-                    if pw.bond.holds() {
-                        s.stats.bonds_broken += 1;
-                    }
-                }
-            }
-            *pw = PairLiquid::default();
-        }
-        out.sort_unstable_by_key(|b| b.0);
-        out
-    }
-
-    /// The bridges and bonds `renamed` (see [`Dem::renamed_bridges`])
-    /// laid on the pair list (each of their pairs is in it).
-    pub(super) fn lay_bridges(&mut self, renamed: &[((u32, u32), PairLiquid)]) {
-        let Some(s) = self.wet.as_mut() else {
-            return;
-        };
-        s.pair.clear();
-        s.pair.resize(self.pairs.len(), PairLiquid::default());
-        let mut m = 0;
-        for &(pr, pw) in renamed {
-            while self.pairs[m] < pr {
-                m += 1;
-            }
-            s.pair[m] = pw;
         }
     }
 }
